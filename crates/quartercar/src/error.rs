@@ -1,0 +1,68 @@
+//! The error type of the quarter-car crate: every way an input can be invalid.
+
+use thiserror::Error;
+
+/// An invalid input to a quarter-car computation. Each variant names the offending field.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModelError {
+    /// A physical parameter is not a positive finite number.
+    #[error("{field} must be positive and finite, got {value}")]
+    NonPositiveParameter {
+        /// The parameter's name, e.g. `"ms"` or `"speed"`.
+        field: &'static str,
+        /// The value that was given.
+        value: f64,
+    },
+    /// A damping coefficient is negative or not finite.
+    #[error("damping coefficient {field} must be finite and >= 0 Ns/m, got {value}")]
+    InvalidDamping {
+        /// `"c1"` or `"c2"`.
+        field: &'static str,
+        /// The value that was given.
+        value: f64,
+    },
+    /// `c1 = c2 = 0`: the masses are undamped and every variance is infinite.
+    #[error("c1 = c2 = 0 leaves the suspension undamped: every variance is infinite")]
+    Undamped,
+    /// A frequency band is not a valid interval `0 <= f1 < f2 <= inf` (Hz).
+    #[error("invalid frequency band [{f1}, {f2}) Hz: {reason}")]
+    InvalidBand {
+        /// Lower edge in Hz.
+        f1: f64,
+        /// Upper edge in Hz (may be infinite).
+        f2: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// A frequency at which a response is requested is negative or not finite.
+    #[error("frequency must be finite and >= 0 Hz, got {value}")]
+    InvalidFrequency {
+        /// The value that was given.
+        value: f64,
+    },
+    /// An unknown name was given for an output, a road preset or an ISO 8608 class.
+    #[error("unknown {kind} {name:?}; expected one of {expected}")]
+    UnknownName {
+        /// What kind of name it was (`"output"`, `"road"`, `"ISO 8608 class"`).
+        kind: &'static str,
+        /// The name that was given.
+        name: String,
+        /// The accepted names.
+        expected: &'static str,
+    },
+    /// The transfer function's denominator is not Hurwitz (should not happen for valid input).
+    #[error("the system is not asymptotically stable for these parameters ({detail})")]
+    Unstable {
+        /// Which test failed.
+        detail: &'static str,
+    },
+}
+
+/// Checks that `value` is a positive finite number.
+pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64, ModelError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::NonPositiveParameter { field, value })
+    }
+}
