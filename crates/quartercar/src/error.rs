@@ -50,6 +50,12 @@ pub enum ModelError {
         /// The accepted names.
         expected: &'static str,
     },
+    /// A polynomial handed to a spectral integral or root finder is not usable.
+    #[error("invalid polynomial: {reason}")]
+    InvalidPolynomial {
+        /// What is wrong with it.
+        reason: &'static str,
+    },
     /// The transfer function's denominator is not Hurwitz (should not happen for valid input).
     #[error("the system is not asymptotically stable for these parameters ({detail})")]
     Unstable {

@@ -3,18 +3,41 @@
 //! The quarter-car model of a semi-active suspension with a modified skyhook damper
 //! `u = c1 (zs' - zu') + c2 zs'`, driven by a first-order random road:
 //!
-//! - [`QuarterCar`] and [`Road`] (paper Tables 1 and 2, ISO 8608 classes);
-//! - the six outputs of the paper ([`Output`]) and their transfer functions from the road;
-//! - closed-form variances, full band and per frequency band, with exact gradients with respect
-//!   to the damping coefficients;
-//! - frequency responses for plots, and a time-domain simulation of the clipped semi-active system.
+//! - [`QuarterCar`] and [`Road`] (paper Tables 1 and 2, ISO 8608 classes), [`Damping`];
+//! - the six outputs of the paper ([`Output`]) and their [`TransferFunction`]s from the road;
+//! - closed-form variances, full band and per frequency [`Band`], with exact gradients with
+//!   respect to the damping coefficients ([`RandomResponse`], [`variance`], [`variances`],
+//!   [`variance_gradient`], [`variance_gradients`]);
+//! - the spectral integrals behind them, reusable for larger models ([`integral`]);
+//! - frequency responses for plots ([`frequency_response`]); the state-space form and a Lyapunov
+//!   solve as an independent (slow) reference ([`state_space`]).
 //!
 //! Units are SI throughout; frequencies are in Hz at the API and in rad/s inside.
 
+mod band;
+mod damping;
 mod error;
+mod frequency_response;
+pub mod integral;
+mod output;
+mod polynomial;
 mod road;
+mod roots;
+mod scalar;
+pub mod state_space;
+mod transfer;
+mod variance;
 mod vehicle;
 
+pub use band::{Band, BandFields};
+pub use damping::{Damping, DampingFields};
 pub use error::ModelError;
+pub use frequency_response::{frequency_response, frequency_responses};
+pub use output::{Output, PerOutput};
 pub use road::{ISO8608_DEFAULT_CUTOFF, ISO8608_N0, IsoClass, Road, RoadFields};
+pub use roots::polynomial_roots;
+pub use transfer::TransferFunction;
+pub use variance::{
+    RandomResponse, VarianceGradient, variance, variance_gradient, variance_gradients, variances,
+};
 pub use vehicle::{GRAVITY, QuarterCar, QuarterCarFields};

@@ -1,0 +1,96 @@
+//! Criterion benchmarks of the analytic variances (issue 2 targets: six full-band variances with
+//! gradients < 0.5 us in all; one band-limited variance with gradient < 2 us).
+//!
+//! Run: `cargo bench --bench variance`
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use semiactive::quartercar::state_space::lyapunov_variances;
+use semiactive::quartercar::{
+    Band, Damping, Output, QuarterCar, RandomResponse, Road, variance_gradient,
+};
+
+fn benches(c: &mut Criterion) {
+    let car = QuarterCar::default();
+    let road = Road::concrete();
+    let speed = 20.0;
+    let damping = Damping::new(1500.0, 2500.0).unwrap();
+    let mut g = c.benchmark_group("variance");
+    g.bench_function("six full-band variances", |b| {
+        b.iter(|| {
+            let r = RandomResponse::new(
+                black_box(&car),
+                black_box(&road),
+                black_box(speed),
+                black_box(damping),
+            )
+            .unwrap();
+            r.variances(Band::FULL)
+        })
+    });
+    g.bench_function("six full-band variances with gradients", |b| {
+        b.iter(|| {
+            let r = RandomResponse::new(
+                black_box(&car),
+                black_box(&road),
+                black_box(speed),
+                black_box(damping),
+            )
+            .unwrap();
+            r.variance_gradients(Band::FULL)
+        })
+    });
+    g.bench_function("one band-limited variance with gradient (4-8 Hz)", |b| {
+        b.iter(|| {
+            variance_gradient(
+                black_box(&car),
+                black_box(&road),
+                black_box(speed),
+                black_box(damping),
+                Output::SprungAccel,
+                Band::PAPER[1],
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("six band-limited variances with gradients (4-8 Hz)", |b| {
+        b.iter(|| {
+            let r = RandomResponse::new(
+                black_box(&car),
+                black_box(&road),
+                black_box(speed),
+                black_box(damping),
+            )
+            .unwrap();
+            r.variance_gradients(Band::PAPER[1])
+        })
+    });
+    g.bench_function("six variances with gradients in the four paper bands", |b| {
+        b.iter(|| {
+            let r = RandomResponse::new(
+                black_box(&car),
+                black_box(&road),
+                black_box(speed),
+                black_box(damping),
+            )
+            .unwrap();
+            r.variance_gradients_in_bands(&Band::PAPER)
+        })
+    });
+    g.bench_function("six full-band variances by Lyapunov solve (reference)", |b| {
+        b.iter(|| {
+            lyapunov_variances(
+                black_box(&car),
+                black_box(&road),
+                black_box(speed),
+                black_box(damping),
+            )
+            .unwrap()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(variance, benches);
+criterion_main!(variance);

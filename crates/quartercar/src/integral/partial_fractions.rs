@@ -1,0 +1,187 @@
+//! The band-limited spectral integral in closed form, by partial fractions.
+//!
+//! `F(s) = P(s) P(-s) / (Q(s) Q(-s))` is even, so with `p_i` the (left half-plane) roots of `Q` and
+//! `r_i = P(p_i) P(-p_i) / (Q'(p_i) Q(-p_i))` the residues of `F` there (simple poles),
+//!
+//! ```text
+//! F(s) = sum_i r_i [ 1/(s - p_i) - 1/(s + p_i) ]
+//! ```
+//!
+//! On `s = jw` an antiderivative in `w` is `-j sum_i r_i [ln(jw - p_i) - ln(-jw - p_i)]`; both
+//! logarithms have arguments in the right half-plane, so the principal branch is continuous on the
+//! whole real axis. Its real part, with `p = alpha + j beta` (`alpha < 0`), splits into an
+//! arctangent and a logarithm:
+//!
+//! ```text
+//! int_{w1}^{w2} F(jw) dw = sum_i Re(r_i) dLi + Im(r_i) dLr
+//! Li(w) = atan((w - beta)/(-alpha)) + atan((w + beta)/(-alpha))
+//! Lr(w) = 1/2 ln((alpha^2 + (w - beta)^2) / (alpha^2 + (w + beta)^2))
+//! ```
+//!
+//! The differences `dLi = Li(w2) - Li(w1)` and `dLr` are formed directly, with `atan2` and
+//! `ln_1p`, so that narrow and far-out bands keep their relative accuracy; `Li(inf) = pi`,
+//! `Lr(inf) = 0`, and the full axis gives back `(1/2pi) int F = sum_i r_i`.
+//!
+//! Nearly coincident poles make the residues large and of opposite sign; [`poles_are_separated`]
+//! tells when that cancellation would cost accuracy, and callers then integrate numerically.
+
+use nalgebra::Complex;
+
+use super::quadrature::band_integral_by_quadrature;
+use crate::error::ModelError;
+use crate::polynomial::eval_complex;
+use crate::roots::polynomial_roots;
+use crate::scalar::{Cx, Scalar, lift};
+
+/// A band of angular frequency `[w1, w2)` [rad/s], `0 <= w1 < w2 <= inf`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BandEdges {
+    /// Lower edge [rad/s], finite.
+    pub w1: f64,
+    /// Upper edge [rad/s], possibly infinite.
+    pub w2: f64,
+}
+
+/// Relative separation below which two poles count as coincident for the residue formula.
+///
+/// Residues of poles `d` apart grow like `1/d`, and the roots themselves are only accurate to
+/// about `eps / d`, so the sum loses about `eps / d^2` (relative): `1e-3` keeps it near `1e-10`.
+pub(crate) const MIN_POLE_SEPARATION: f64 = 1e-3;
+
+/// `(dLi, dLr)` of one pole `p` (Re `p` < 0) over the band (see the module documentation).
+pub(crate) fn log_terms<T: Scalar>(p: Cx<T>, e: BandEdges) -> (T, T) {
+    let (alpha, beta) = (p.re, p.im);
+    let neg_alpha = -alpha;
+    let a2 = alpha * alpha;
+    // atan(x(w2)) - atan(x(w1)) for x(w) = (w + shift)/(-alpha), scaled by alpha^2 > 0.
+    let atan_diff = |shift: T| -> T {
+        let u1 = shift + e.w1;
+        if e.w2.is_infinite() {
+            neg_alpha.atan2(u1)
+        } else {
+            let u2 = shift + e.w2;
+            (neg_alpha * (e.w2 - e.w1)).atan2(a2 + u1 * u2)
+        }
+    };
+    let d_li = atan_diff(-beta) + atan_diff(beta);
+    // ln of (alpha^2 + (w - beta)^2) / (alpha^2 + (w + beta)^2) = ln_1p(-4 w beta / A+(w))
+    let half_log_ratio = |w: f64| -> T {
+        if w == 0.0 || w.is_infinite() {
+            T::from(0.0)
+        } else {
+            let wb = beta + w;
+            (beta * (-4.0 * w) / (a2 + wb * wb)).ln_1p() * 0.5
+        }
+    };
+    let d_lr = half_log_ratio(e.w2) - half_log_ratio(e.w1);
+    (d_li, d_lr)
+}
+
+/// Whether every pair of `poles` is at least [`MIN_POLE_SEPARATION`] apart, relative to the
+/// larger modulus of the pair.
+pub(crate) fn poles_are_separated(poles: &[Complex<f64>]) -> bool {
+    const MIN2: f64 = MIN_POLE_SEPARATION * MIN_POLE_SEPARATION;
+    poles.iter().enumerate().all(|(i, a)| {
+        poles[i + 1..].iter().all(|b| (a - b).norm_sqr() >= MIN2 * a.norm_sqr().max(b.norm_sqr()))
+    })
+}
+
+/// `(1/pi) int_{w1}^{w2} |P(jw)|^2 / |Q(jw)|^2 dw`: the share of [`super::spectral_integral`] in
+/// the band `[w1, w2)` of angular frequency [rad/s] (positive and negative frequencies together,
+/// so that the band `[0, inf)` gives the full integral), for ascending real coefficients, any
+/// order.
+///
+/// The roots of `Q` are found numerically (Aberth-Ehrlich iteration), then the residue formula of
+/// the module documentation is summed. If two roots nearly coincide the integral is computed by
+/// adaptive quadrature instead ([`band_integral_by_quadrature`]).
+///
+/// # Errors
+/// [`ModelError::InvalidBand`] for a band that is not `0 <= w1 < w2`;
+/// [`ModelError::InvalidPolynomial`] if `deg P >= deg Q`, coefficients are not finite or `Q` is
+/// not Hurwitz.
+pub fn band_integral(p: &[f64], q: &[f64], w1: f64, w2: f64) -> Result<f64, ModelError> {
+    let edges = validate(p, q, w1, w2)?;
+    let n = q.iter().rposition(|&c| c != 0.0).unwrap_or(0);
+    let roots = polynomial_roots(&q[..=n])?;
+    if roots.iter().any(|r| r.re >= 0.0) {
+        return Err(ModelError::InvalidPolynomial {
+            reason: "Q is not Hurwitz (a root has Re >= 0)",
+        });
+    }
+    if !poles_are_separated(&roots) {
+        return band_integral_by_quadrature(p, q, w1, w2);
+    }
+    let dq: Vec<f64> = q[..=n].iter().enumerate().skip(1).map(|(k, &c)| c * k as f64).collect();
+    let mut total = 0.0;
+    for &root in &roots {
+        let z: Cx<f64> = lift(root);
+        let r =
+            eval_complex(p, z) * eval_complex(p, -z) / (eval_complex(&dq, z) * eval_complex(q, -z));
+        let (d_li, d_lr) = log_terms(z, edges);
+        total += r.re * d_li + r.im * d_lr;
+    }
+    Ok(total / core::f64::consts::PI)
+}
+
+/// Validates the inputs of the band integrals.
+pub(crate) fn validate(p: &[f64], q: &[f64], w1: f64, w2: f64) -> Result<BandEdges, ModelError> {
+    if !(w1.is_finite() && w1 >= 0.0 && !w2.is_nan() && w1 < w2) {
+        return Err(ModelError::InvalidBand {
+            f1: w1 / (2.0 * core::f64::consts::PI),
+            f2: w2 / (2.0 * core::f64::consts::PI),
+            reason: "need 0 <= f1 < f2 with f1 finite",
+        });
+    }
+    if p.iter().chain(q).any(|c| !c.is_finite()) {
+        return Err(ModelError::InvalidPolynomial { reason: "coefficients must be finite" });
+    }
+    let n = q
+        .iter()
+        .rposition(|&c| c != 0.0)
+        .ok_or(ModelError::InvalidPolynomial { reason: "Q must have degree >= 1" })?;
+    if n == 0 {
+        return Err(ModelError::InvalidPolynomial { reason: "Q must have degree >= 1" });
+    }
+    if p.iter().rposition(|&c| c != 0.0).is_some_and(|d| d >= n) {
+        return Err(ModelError::InvalidPolynomial { reason: "deg P must be below deg Q" });
+    }
+    Ok(BandEdges { w1, w2 })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integral::spectral_integral;
+
+    #[test]
+    fn lorentzian_band() {
+        // P = 1, Q = s + a: |H|^2 = 1/(w^2 + a^2), (1/pi) int_{w1}^{w2} = (atan(w2/a) - atan(w1/a))/(pi a)
+        let a = 2.0;
+        let v = band_integral(&[1.0], &[a, 1.0], 1.0, 5.0).unwrap();
+        let expect = ((5.0f64 / a).atan() - (1.0f64 / a).atan()) / (core::f64::consts::PI * a);
+        assert!((v / expect - 1.0).abs() < 1e-14, "{v} {expect}");
+    }
+
+    #[test]
+    fn bands_add_up_and_match_quadrature() {
+        // A lightly damped resonance times a real pole.
+        let q = [8.0, 4.8, 4.1, 1.0]; // (s + 2)(s^2 + 0.1 s + 4) approx; check via Astrom anyway
+        let p = [1.0, -0.5];
+        let full = spectral_integral(&p, &q).unwrap();
+        let edges = [0.0, 0.5, 1.9, 2.0, 2.1, 7.0, f64::INFINITY];
+        let sum: f64 = edges.windows(2).map(|w| band_integral(&p, &q, w[0], w[1]).unwrap()).sum();
+        assert!((sum / full - 1.0).abs() < 1e-12, "{sum} {full}");
+        for w in edges.windows(2) {
+            let a = band_integral(&p, &q, w[0], w[1]).unwrap();
+            let b = band_integral_by_quadrature(&p, &q, w[0], w[1]).unwrap();
+            assert!((a / b - 1.0).abs() < 1e-10, "{w:?}: {a} {b}");
+        }
+    }
+
+    #[test]
+    fn rejects_bad_bands() {
+        assert!(band_integral(&[1.0], &[1.0, 1.0], 2.0, 1.0).is_err());
+        assert!(band_integral(&[1.0], &[1.0, 1.0], -1.0, 1.0).is_err());
+        assert!(band_integral(&[1.0], &[-1.0, 1.0], 0.0, 1.0).is_err());
+    }
+}
