@@ -8,37 +8,62 @@
 //! - minimise `f(x)` subject to `c_i(x) = 0` for `i < num_eq` and `c_i(x) >= 0` for
 //!   `num_eq <= i < num_eq + num_ineq`, and `lower <= x <= upper` (infinite entries mean no bound);
 //! - `constraint_jacobian` writes the dense Jacobian of all constraints, row-major:
-//!   `jac[i * n + j] = d c_i / d x_j`.
+//!   `jac[i * n + j] = d c_i / d x_j`;
+//! - a range constraint `a <= r(x) <= b` of the original is split into `r(x) - a >= 0` and
+//!   `b - r(x) >= 0` (HS83, HS104, HS118), and the equalities of mixed problems are moved before
+//!   the inequalities (HS14, HS32, HS71, HS73).
+//!
+//! The collections:
+//! - [`all`]: the Hock-Schittkowski problems (numbers 1-119), with the published start, bounds,
+//!   objective, constraints, analytic derivatives and the published (or, where the published
+//!   value is demonstrably not the optimum, recomputed) `f*` and `x*`; each problem's
+//!   [`HsProblem::notes`] say where the values come from and every discrepancy found;
+//! - [`infeasible`]: small problems whose constraints provably cannot all hold (numbers >= 1000);
+//! - [`hard_linearisation`]: feasible problems whose linearised constraints are inconsistent at
+//!   `x0` (numbers >= 2000).
+//!
+//! The same problems exist in pure Python + numpy in `python/tests/hs_problems.py`;
+//! `benches/hs/check_transcription.py` checks that the two transcriptions agree.
 
-/// One test problem.
-#[derive(Clone, Debug)]
-pub struct HsProblem {
-    /// The problem's number in the Hock-Schittkowski collection (e.g. 71 for HS71).
-    pub number: u32,
-    /// Number of variables `n`.
-    pub n: usize,
-    /// Number of equality constraints (they come first in the constraint vector).
-    pub num_eq: usize,
-    /// Number of inequality constraints `c_i(x) >= 0` (after the equalities).
-    pub num_ineq: usize,
-    /// Lower bounds (`f64::NEG_INFINITY` where there is none), length `n`.
-    pub lower: Vec<f64>,
-    /// Upper bounds (`f64::INFINITY` where there is none), length `n`.
-    pub upper: Vec<f64>,
-    /// The standard starting point, length `n`.
-    pub x0: Vec<f64>,
-    /// The published optimal objective value.
-    pub f_star: f64,
-    /// The published optimal point, where one is given.
-    pub x_star: Option<Vec<f64>>,
-    /// Objective `f(x)`.
-    pub objective: fn(&[f64]) -> f64,
-    /// Gradient of the objective, written into a slice of length `n`.
-    pub gradient: fn(&[f64], &mut [f64]),
-    /// All constraints (equalities, then inequalities), written into a slice of length
-    /// `num_eq + num_ineq`.
-    pub constraints: fn(&[f64], &mut [f64]),
-    /// Dense row-major Jacobian of all constraints, written into a slice of length
-    /// `(num_eq + num_ineq) * n`.
-    pub constraint_jacobian: fn(&[f64], &mut [f64]),
+mod hard_linearisation;
+mod infeasible;
+mod problem;
+mod problems;
+
+pub use problem::{HsProblem, ProblemKind};
+
+/// All transcribed Hock-Schittkowski problems, in increasing order of number.
+///
+/// HS1-HS7, HS10-HS35, HS38-HS40, HS42, HS43, HS45-HS53, HS56, HS60, HS61, HS63-HS66,
+/// HS71-HS73, HS76-HS81, HS83, HS93, HS100, HS104-HS106, HS108, HS110, HS113, HS116-HS119.
+pub fn all() -> Vec<HsProblem> {
+    problems::all()
+}
+
+/// The problem with this number, from [`all`], [`infeasible`] or [`hard_linearisation`].
+///
+/// Returns `None` for a number that is not transcribed.
+pub fn by_number(number: u32) -> Option<HsProblem> {
+    all()
+        .into_iter()
+        .chain(infeasible())
+        .chain(hard_linearisation())
+        .find(|p| p.number == number)
+}
+
+/// Known-infeasible problems (numbers 1001-1006): no point satisfies all constraints and bounds.
+///
+/// `f_star` is NaN; `x_star` holds the point that minimises the sum of squared violations
+/// (the least-violation point a solver reporting local infeasibility should approach), with the
+/// proof of infeasibility and the derivation of that point in the problem's notes.
+pub fn infeasible() -> Vec<HsProblem> {
+    infeasible::all()
+}
+
+/// Feasible problems whose linearised constraints at `x0` have no solution (numbers 2001, 2002).
+///
+/// An SQP method that solves the plain QP subproblem at `x0` fails; one with an elastic mode or
+/// constraint relaxation must still reach the known solution `x_star`, `f_star`.
+pub fn hard_linearisation() -> Vec<HsProblem> {
+    hard_linearisation::all()
 }

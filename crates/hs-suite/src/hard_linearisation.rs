@@ -1,0 +1,5 @@
+//! tmp
+use crate::HsProblem;
+pub(crate) fn all() -> Vec<HsProblem> {
+    vec![]
+}

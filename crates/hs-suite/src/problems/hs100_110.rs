@@ -1,0 +1,4 @@
+use crate::HsProblem;
+pub(super) fn all() -> Vec<HsProblem> {
+    vec![]
+}
