@@ -218,4 +218,3 @@ fn parabola_below_axis() -> HsProblem {
         ..base(1006, "parabola_below_axis", 2)
     }
 }
-

@@ -44,11 +44,7 @@ pub fn all() -> Vec<HsProblem> {
 ///
 /// Returns `None` for a number that is not transcribed.
 pub fn by_number(number: u32) -> Option<HsProblem> {
-    all()
-        .into_iter()
-        .chain(infeasible())
-        .chain(hard_linearisation())
-        .find(|p| p.number == number)
+    all().into_iter().chain(infeasible()).chain(hard_linearisation()).find(|p| p.number == number)
 }
 
 /// Known-infeasible problems (numbers 1001-1006): no point satisfies all constraints and bounds.

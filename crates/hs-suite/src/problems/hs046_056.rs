@@ -227,7 +227,10 @@ fn hs50() -> HsProblem {
 
 /// `(x1 - x2)^2 + (x2 + x3 - 2)^2 + (x4 - 1)^2 + (x5 - 1)^2`: objective of HS51 and HS53.
 fn hs51_objective(x: &[f64]) -> f64 {
-    (x[0] - x[1]).powi(2) + (x[1] + x[2] - 2.0).powi(2) + (x[3] - 1.0).powi(2) + (x[4] - 1.0).powi(2)
+    (x[0] - x[1]).powi(2)
+        + (x[1] + x[2] - 2.0).powi(2)
+        + (x[3] - 1.0).powi(2)
+        + (x[4] - 1.0).powi(2)
 }
 
 /// Gradient of [`hs51_objective`].

@@ -33,9 +33,7 @@ fn hs76() -> HsProblem {
         c[2] = x[1] + 4.0 * x[2] - 1.5;
     }
     fn j(_: &[f64], j: &mut [f64]) {
-        j.copy_from_slice(&[
-            -1.0, -2.0, -1.0, -1.0, -3.0, -1.0, -2.0, 1.0, 0.0, 1.0, 4.0, 0.0,
-        ]);
+        j.copy_from_slice(&[-1.0, -2.0, -1.0, -1.0, -3.0, -1.0, -2.0, 1.0, 0.0, 1.0, 4.0, 0.0]);
     }
     HsProblem {
         kind: ProblemKind::Inequality,
@@ -426,19 +424,18 @@ fn hs93() -> HsProblem {
         let a = x[0] + x[1] + x[2];
         let b = x[0] + 1.57 * x[1] + x[3];
         c[0] = 0.001 * x.iter().product::<f64>() - 2.07;
-        c[1] = 1.0
-            - 0.00062 * x[0] * x[3] * x[4] * x[4] * a
-            - 0.00058 * x[1] * x[2] * x[5] * x[5] * b;
+        c[1] =
+            1.0 - 0.00062 * x[0] * x[3] * x[4] * x[4] * a - 0.00058 * x[1] * x[2] * x[5] * x[5] * b;
     }
     fn j(x: &[f64], j: &mut [f64]) {
         let a = x[0] + x[1] + x[2];
         let b = x[0] + 1.57 * x[1] + x[3];
-        for i in 0..6 {
-            j[i] = 0.001 * product_except(x, i);
+        for (i, ji) in j[..6].iter_mut().enumerate() {
+            *ji = 0.001 * product_except(x, i);
         }
         let d = pq_gradient(x, 0.00062 * x[4] * x[4], 0.00058 * x[5] * x[5]);
-        for i in 0..4 {
-            j[6 + i] = -d[i];
+        for (ji, di) in j[6..10].iter_mut().zip(d) {
+            *ji = -di;
         }
         j[10] = -2.0 * 0.00062 * x[4] * x[0] * x[3] * a;
         j[11] = -2.0 * 0.00058 * x[5] * x[1] * x[2] * b;
