@@ -11,6 +11,16 @@ Examples for Nonlinear Programming Codes", LNEMS 282). The Rust crate's doc comm
 ``benches/hs/check_transcription.py`` checks that this module and the Rust crate agree to
 1e-10 (relative) at ``x0`` and at three deterministic points per problem.
 
+Where ``f_star``/``x_star`` are not the published ones (see the Rust notes for the evidence):
+HS105 (published f* = 1138.416240 is not attained with the published data; recomputed
+1136.307303574), HS106 (published 7049.330923; recomputed optimum 7049.248020508), HS116
+(published 97.588409; recomputed 97.58750955807), HS119 (published x5* = 1.126991 is a typo for
+1.269906). HS53's objective is HS51's. HS13's x* is a cusp without KKT multipliers.
+
+Extra sets: ``INFEASIBLE`` (numbers 1001-1006, ``f_star`` NaN, ``x_star`` the least-violation
+point) and ``HARD_LINEARISATION`` (2001-2002, feasible, but the linearised constraints at ``x0``
+are inconsistent).
+
 Usage::
 
     from hs_problems import PROBLEMS, by_number, slsqp_arguments

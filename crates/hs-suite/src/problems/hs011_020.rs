@@ -208,7 +208,9 @@ fn hs16() -> HsProblem {
         gradient: rosenbrock_gradient,
         constraints: c,
         constraint_jacobian: j,
-        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published.",
+        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published. Another local \
+                minimum is x = (-0.5, sqrt(1/2)), f = 23.1447 (where scipy's SLSQP stops from \
+                x0).",
         ..base(16, "HS16", 2)
     }
 }
@@ -345,7 +347,9 @@ fn hs20() -> HsProblem {
         gradient: rosenbrock_gradient,
         constraints: c,
         constraint_jacobian: j,
-        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published.",
+        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published. Another local \
+                minimum is x = (-0.5, sqrt(3)/2), f = 40.1987 (where scipy's SLSQP stops from \
+                x0).",
         ..base(20, "HS20", 2)
     }
 }

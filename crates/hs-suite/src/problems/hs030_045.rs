@@ -157,7 +157,8 @@ fn hs33() -> HsProblem {
         gradient: g,
         constraints: c,
         constraint_jacobian: j,
-        notes: "x0 feasible. f*, x* exact as published.",
+        notes: "x0 feasible. f*, x* exact as published. x = (0, 0, 2), f = -4, is another local \
+                minimum (where scipy's SLSQP stops from x0).",
         ..base(33, "HS33", 3)
     }
 }
