@@ -46,9 +46,9 @@ fn hs11() -> HsProblem {
         constraints: c,
         constraint_jacobian: j,
         notes: "x0 infeasible. x* = (t, t^2) with t the real root of 2t^3 + t - 5 = 0 \
-                (t = 1.2347728...); the published closed form needs a cube root, \
-                a = (7.5 sqrt 6 + sqrt 338.5)^(1/3), x1* = (a - 1/a)/sqrt 6 (a copy without \
-                the cube root gives x1 = 15, which is wrong). f(x*) = -8.49846422315 agrees \
+                (t = 1.2347728...). The closed form x1* = (a - 1/a)/sqrt 6 holds with \
+                a = (7.5 sqrt 6 + sqrt 338.5)^(1/3); the copy in TOMLAB's transcription, without \
+                the cube root, gives x1 = 15 and is wrong. f(x*) = -8.49846422315 agrees \
                 with the published f*.",
         ..base(11, "HS11", 2)
     }
