@@ -26,7 +26,7 @@ fn hs1() -> HsProblem {
 }
 
 /// The root `x1*` of HS2: the real root of `400 t^3 - 598 t - 2 = 0` (stationarity of the
-/// objective on `x2 = 1.5`), in the published closed form
+/// objective on `x2 = 1.5`), by the trigonometric formula for a cubic:
 /// `2 a cos(arccos(1 / (400 a^3)) / 3)` with `a = sqrt(598 / 1200)`.
 fn hs2_x1() -> f64 {
     let a = (598.0f64 / 1200.0).sqrt();
@@ -47,8 +47,9 @@ fn hs2() -> HsProblem {
         gradient: rosenbrock_gradient,
         constraints: no_constraints,
         constraint_jacobian: no_constraints,
-        notes: "x0 violates the bound x2 >= 1.5. x1* from the closed form (real root of \
-                400 t^3 - 598 t - 2 = 0); f(x*) = 0.05042618789 agrees with the published f*. \
+        notes: "x0 violates the bound x2 >= 1.5. x1* = 1.2243707487 is the real root of \
+                400 t^3 - 598 t - 2 = 0 (computed in closed form); f(x*) = 0.05042618789 agrees \
+                with the published f*. \
                 From x0 a solver may stop at the other local minimum x = (-1.2210, 1.5), \
                 f = 4.9412.",
         ..base(2, "HS2", 2)

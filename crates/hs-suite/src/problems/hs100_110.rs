@@ -173,8 +173,8 @@ fn hs104() -> HsProblem {
         constraints: c,
         constraint_jacobian: j,
         notes: "x0 infeasible (the first two constraints are violated), as published. The range \
-                1 <= f <= 4.2 follows the CUTEst and OptimizationProblems.jl transcriptions; it is \
-                inactive at x*. Published f* (11 digits) and x* (7 digits); recomputed optimum \
+                1 <= f <= 4.2 follows the OptimizationProblems.jl and TOMLAB transcriptions; it is \
+                inactive at x* and at x0. Published f* (11 digits) and x* (7 digits); recomputed optimum \
                 3.9511634401.",
         ..base(104, "HS104", 8)
     }
@@ -408,8 +408,8 @@ fn hs106() -> HsProblem {
                 x* = (579.3167, 1359.943, 5110.071, 182.0174, 295.5985, 217.9799, 286.4162, \
                 395.5979), which is feasible but not optimal: from it the optimum is \
                 f* = 7049.248020508 (recomputed, 1.2e-5 lower) at the x_star stored here. The \
-                lower value agrees with the 7049.24... given for the same problem (HS369) in \
-                Schittkowski's 1987 collection. The problem is badly scaled (constraints of size \
+                lower value agrees with the 7049.24 that TOMLAB's transcription records for HS369, \
+                the same heat-exchanger design in Schittkowski's 1987 collection. The problem is badly scaled (constraints of size \
                 1e6 next to ones of size 1).",
         ..base(106, "HS106", 8)
     }
