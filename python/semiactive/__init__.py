@@ -1,0 +1,61 @@
+"""semiactive: road-adaptive semi-active suspension control after Turnip & Hong.
+
+The quarter car with a modified skyhook damper ``u = c1 (zs' - zu') + c2 zs'`` driven by a
+first-order random road, in closed form:
+
+>>> import semiactive as sa
+>>> car = sa.QuarterCar()                  # paper Table 1
+>>> road = sa.Road.asphalt()               # paper Table 2
+>>> v = sa.variance(car, road, 20.0, 1000.0, 4000.0, output="sprung_accel", band=(4.0, 8.0))
+
+Units are SI throughout; frequencies are in Hz at every function; variances, not RMS, unless a
+name says ``rms``. Damping coefficients are in Ns/m. ``speed``, ``c1`` and ``c2`` may be numpy
+arrays, broadcast together and evaluated in one call with the GIL released.
+
+Bad input raises a subclass of :class:`SemiactiveError` (a ``ValueError``) whose message names
+the bad field.
+"""
+
+from semiactive._native import (
+    GRAVITY,
+    OUTPUTS,
+    PAPER_BANDS,
+    BandError,
+    DampingError,
+    FrequencyError,
+    ParameterError,
+    QuarterCar,
+    Road,
+    SemiactiveError,
+    ShapeError,
+    SolverError,
+    UnknownNameError,
+    __version__,
+    frequency_response,
+    output_unit,
+    variance,
+    variance_grad,
+    variances,
+)
+
+__all__ = [
+    "GRAVITY",
+    "OUTPUTS",
+    "PAPER_BANDS",
+    "BandError",
+    "DampingError",
+    "FrequencyError",
+    "ParameterError",
+    "QuarterCar",
+    "Road",
+    "SemiactiveError",
+    "ShapeError",
+    "SolverError",
+    "UnknownNameError",
+    "__version__",
+    "frequency_response",
+    "output_unit",
+    "variance",
+    "variance_grad",
+    "variances",
+]

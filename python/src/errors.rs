@@ -1,0 +1,87 @@
+//! The Python exception classes of the package, and the one mapping from the Rust error enums.
+//!
+//! Bad input raises a subclass of [`SemiactiveError`], itself a subclass of Python's
+//! `ValueError`, so `except ValueError` catches it; each message names the bad field. A numerical
+//! breakdown of a solver (not bad input) raises [`SolverError`], a `RuntimeError`.
+
+use pyo3::create_exception;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use semiactive_quartercar::ModelError;
+
+create_exception!(
+    semiactive._native,
+    SemiactiveError,
+    PyValueError,
+    "Bad input to a semiactive function (a ValueError); the message names the bad field."
+);
+create_exception!(
+    semiactive._native,
+    ParameterError,
+    SemiactiveError,
+    "A physical parameter (ms, mu, k, kt, rattle_space, a, sigma, speed, cutoff) is not a \
+     positive finite number."
+);
+create_exception!(
+    semiactive._native,
+    DampingError,
+    SemiactiveError,
+    "A damping coefficient c1 or c2 [Ns/m] is negative or not finite, or both are zero \
+     (undamped car: infinite variances)."
+);
+create_exception!(
+    semiactive._native,
+    BandError,
+    SemiactiveError,
+    "A frequency band is not a valid pair (f1_hz, f2_hz) with 0 <= f1 < f2 <= inf (f2 None = inf)."
+);
+create_exception!(
+    semiactive._native,
+    FrequencyError,
+    SemiactiveError,
+    "A frequency [Hz] at which a response is requested is negative or not finite."
+);
+create_exception!(
+    semiactive._native,
+    UnknownNameError,
+    SemiactiveError,
+    "An unknown name of an output, a road preset or an ISO 8608 class; the message lists the \
+     accepted names."
+);
+create_exception!(
+    semiactive._native,
+    ShapeError,
+    SemiactiveError,
+    "Array arguments (speed, c1, c2) whose shapes do not broadcast together."
+);
+create_exception!(
+    semiactive._native,
+    SolverError,
+    PyRuntimeError,
+    "A numerical breakdown of a solver (not bad input)."
+);
+
+/// The Python exception for a [`ModelError`], with the Rust message followed by `context`
+/// (e.g. the position of the bad element in a batch; empty for none).
+///
+/// This is the only place where quarter-car errors become Python exceptions.
+pub fn model_error_with(err: &ModelError, context: &str) -> PyErr {
+    let msg = format!("{err}{context}");
+    match err {
+        ModelError::NonPositiveParameter { .. } => ParameterError::new_err(msg),
+        ModelError::InvalidDamping { .. } | ModelError::Undamped => DampingError::new_err(msg),
+        ModelError::InvalidBand { .. } => BandError::new_err(msg),
+        ModelError::InvalidFrequency { .. } => FrequencyError::new_err(msg),
+        ModelError::UnknownName { .. } => UnknownNameError::new_err(msg),
+        // Neither can come from valid Python input; both still describe the input, not a bug in
+        // a solver, so they are the base ValueError class.
+        ModelError::InvalidPolynomial { .. } | ModelError::Unstable { .. } => {
+            SemiactiveError::new_err(msg)
+        }
+    }
+}
+
+/// The Python exception for a [`ModelError`] (see [`model_error_with`]).
+pub fn model_error(err: ModelError) -> PyErr {
+    model_error_with(&err, "")
+}

@@ -1,0 +1,55 @@
+//! The native module `semiactive._native`: thin PyO3 bindings over `semiactive-quartercar`.
+//!
+//! The pure-Python package `semiactive` re-exports everything here; see
+//! `python/semiactive/_native.pyi` for the typed interface. Units are SI, frequencies in Hz.
+
+mod args;
+mod broadcast;
+mod errors;
+mod frequency_response;
+mod repr;
+mod road;
+mod variance;
+mod vehicle;
+
+use pyo3::prelude::*;
+
+/// Native core of semiactive: quarter-car variances, gradients and frequency responses.
+#[pymodule]
+mod _native {
+    use pyo3::prelude::*;
+    use semiactive_quartercar::{Band, GRAVITY, Output};
+
+    #[pymodule_export]
+    use crate::errors::{
+        BandError, DampingError, FrequencyError, ParameterError, SemiactiveError, ShapeError,
+        SolverError, UnknownNameError,
+    };
+    #[pymodule_export]
+    use crate::frequency_response::frequency_response;
+    #[pymodule_export]
+    use crate::road::PyRoad;
+    #[pymodule_export]
+    use crate::variance::{variance, variance_grad, variances};
+    #[pymodule_export]
+    use crate::vehicle::PyQuarterCar;
+
+    /// The unit of an output's value (its variance is in this unit squared): "m/s^2", "m/s",
+    /// "m" or "-" (dimensionless). Raises UnknownNameError for an unknown output.
+    #[pyfunction]
+    fn output_unit(output: &str) -> PyResult<&'static str> {
+        crate::args::output(output).map(Output::unit)
+    }
+
+    #[pymodule_init]
+    fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        let names: Vec<&str> = Output::ALL.iter().map(|o| o.name()).collect();
+        m.add("OUTPUTS", pyo3::types::PyTuple::new(m.py(), names)?)?;
+        let bands: Vec<(f64, Option<f64>)> =
+            Band::PAPER.iter().map(|b| crate::args::band_tuple(*b)).collect();
+        m.add("PAPER_BANDS", pyo3::types::PyTuple::new(m.py(), bands)?)?;
+        m.add("GRAVITY", GRAVITY)?;
+        m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+        Ok(())
+    }
+}

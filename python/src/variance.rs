@@ -1,0 +1,192 @@
+//! `variance`, `variances`, `variance_grad`: closed-form variances of the outputs under the
+//! random road, for scalars or numpy arrays of `speed`, `c1`, `c2` (broadcast together).
+
+use numpy::ndarray::{ArrayD, IxDyn};
+use numpy::{IntoPyArray, PyArrayDyn};
+use pyo3::exceptions::PyRuntimeError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use semiactive_quartercar::{
+    Band, Damping, ModelError, Output, PerOutput, QuarterCar, RandomResponse, Road,
+    VarianceGradient,
+};
+
+use crate::args;
+use crate::broadcast::Broadcast;
+use crate::errors::{ShapeError, model_error_with};
+use crate::road::PyRoad;
+use crate::vehicle::PyQuarterCar;
+
+/// The batch arguments, converted and broadcast.
+struct Batch {
+    grid: Broadcast,
+}
+
+impl Batch {
+    fn new(
+        speed: &Bound<'_, PyAny>,
+        c1: &Bound<'_, PyAny>,
+        c2: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let s = args::real_array(speed, "speed")?;
+        let a = args::real_array(c1, "c1")?;
+        let b = args::real_array(c2, "c2")?;
+        let grid = Broadcast::new(&[&s, &a, &b]).map_err(|shapes| {
+            ShapeError::new_err(format!(
+                "speed, c1 and c2 must broadcast together, got shapes {:?}, {:?} and {:?}",
+                shapes[0], shapes[1], shapes[2]
+            ))
+        })?;
+        Ok(Self { grid })
+    }
+
+    /// Evaluates `f(response)` at every element with the GIL released; the first error is
+    /// returned with its flat position.
+    fn map<T: Send>(
+        &self,
+        py: Python<'_>,
+        car: QuarterCar,
+        road: Road,
+        f: impl Fn(&RandomResponse) -> T + Send + Sync,
+    ) -> Result<Vec<T>, (usize, ModelError)> {
+        let cols = &self.grid.columns;
+        py.detach(|| {
+            (0..self.grid.len())
+                .map(|i| {
+                    let (speed, c1, c2) = (cols[0][i], cols[1][i], cols[2][i]);
+                    Damping::new(c1, c2)
+                        .and_then(|d| RandomResponse::new(&car, &road, speed, d))
+                        .map(|r| f(&r))
+                        .map_err(|e| (i, e))
+                })
+                .collect()
+        })
+    }
+
+    /// The Python exception for an error at flat position `i`.
+    fn error(&self, (i, err): (usize, ModelError)) -> PyErr {
+        if self.grid.shape.is_empty() {
+            model_error_with(&err, "")
+        } else {
+            let idx = crate::repr::index_repr(&self.grid.index_of(i));
+            model_error_with(&err, &format!(" (at index {idx} of the broadcast speed, c1, c2)"))
+        }
+    }
+
+    /// A float for scalar inputs, else a float64 array of the broadcast shape.
+    fn wrap<'py>(&self, py: Python<'py>, values: Vec<f64>) -> PyResult<Bound<'py, PyAny>> {
+        if self.grid.shape.is_empty() {
+            let x = values
+                .first()
+                .copied()
+                .ok_or_else(|| PyRuntimeError::new_err("internal error: no value for a scalar"))?;
+            return Ok(pyo3::types::PyFloat::new(py, x).into_any());
+        }
+        let arr: Bound<'py, PyArrayDyn<f64>> =
+            ArrayD::from_shape_vec(IxDyn(&self.grid.shape), values)
+                .map_err(|e| PyRuntimeError::new_err(format!("internal shape error: {e}")))?
+                .into_pyarray(py);
+        Ok(arr.into_any())
+    }
+}
+
+/// The variance of one output under the random road: a float, or an array when speed, c1 or c2
+/// is an array (they broadcast together, numpy style).
+///
+/// variance(car, road, speed, c1, c2, output="sprung_accel", band=None)
+///
+/// sigma^2 = (1/pi) int_{2 pi f1}^{2 pi f2} |H(jw)|^2 S(w) dw, with S the road spectrum at speed
+/// v [m/s] and H the transfer function from road displacement to the output for the damper force
+/// u = c1 (zs' - zu') + c2 zs' (c1, c2 in Ns/m). band = (f1_hz, f2_hz) in Hz, f2_hz None for
+/// infinity; band None is the full band [0, inf). The unit is the output's unit squared:
+/// sprung_accel (m/s^2)^2, rel_velocity and sprung_velocity (m/s)^2, rattle_space and
+/// tyre_deflection m^2, dynamic_load dimensionless. Computed in closed form with the GIL
+/// released.
+///
+/// Raises ParameterError (speed), DampingError (c1, c2), BandError, UnknownNameError (output),
+/// ShapeError (arrays that do not broadcast): all ValueErrors whose message names the field and,
+/// for arrays, the index of the first bad element.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, c1, c2, output="sprung_accel", band=None))]
+#[allow(clippy::too_many_arguments)] // the Python signature of the design page
+pub fn variance<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyQuarterCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: &Bound<'py, PyAny>,
+    c1: &Bound<'py, PyAny>,
+    c2: &Bound<'py, PyAny>,
+    output: &str,
+    band: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let out = args::output(output)?;
+    let band = args::band(band)?;
+    let batch = Batch::new(speed, c1, c2)?;
+    let values = batch
+        .map(py, car.inner, road.inner, |r| r.variance(out, band))
+        .map_err(|e| batch.error(e))?;
+    batch.wrap(py, values)
+}
+
+/// The variances of the six outputs as a dict {name: value} in the order of OUTPUTS; floats, or
+/// arrays when speed, c1 or c2 is an array (broadcast together).
+///
+/// variances(car, road, speed, c1, c2, band=None)
+///
+/// Same definitions, units, band convention and errors as variance(); cheaper than six calls.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, c1, c2, band=None))]
+pub fn variances<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyQuarterCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: &Bound<'py, PyAny>,
+    c1: &Bound<'py, PyAny>,
+    c2: &Bound<'py, PyAny>,
+    band: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let band: Band = args::band(band)?;
+    let batch = Batch::new(speed, c1, c2)?;
+    let values: Vec<PerOutput<f64>> =
+        batch.map(py, car.inner, road.inner, |r| r.variances(band)).map_err(|e| batch.error(e))?;
+    let d = PyDict::new(py);
+    for o in Output::ALL {
+        let column = values.iter().map(|v| v[o]).collect();
+        d.set_item(o.name(), batch.wrap(py, column)?)?;
+    }
+    Ok(d)
+}
+
+/// The variance of one output and its exact partial derivatives with respect to the damping
+/// coefficients: the tuple (value, d value / d c1, d value / d c2), floats or arrays (broadcast
+/// over speed, c1, c2).
+///
+/// variance_grad(car, road, speed, c1, c2, output="sprung_accel", band=None)
+///
+/// The derivatives are in (output unit)^2 per Ns/m, exact (forward-mode differentiation of the
+/// closed form, not finite differences). Same definitions, band convention and errors as
+/// variance().
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, c1, c2, output="sprung_accel", band=None))]
+#[allow(clippy::too_many_arguments)] // the Python signature of the design page
+pub fn variance_grad<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyQuarterCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: &Bound<'py, PyAny>,
+    c1: &Bound<'py, PyAny>,
+    c2: &Bound<'py, PyAny>,
+    output: &str,
+    band: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let out = args::output(output)?;
+    let band = args::band(band)?;
+    let batch = Batch::new(speed, c1, c2)?;
+    let values: Vec<VarianceGradient> = batch
+        .map(py, car.inner, road.inner, |r| r.variance_gradient(out, band))
+        .map_err(|e| batch.error(e))?;
+    let value = batch.wrap(py, values.iter().map(|g| g.value).collect())?;
+    let d_c1 = batch.wrap(py, values.iter().map(|g| g.d_c1).collect())?;
+    let d_c2 = batch.wrap(py, values.iter().map(|g| g.d_c2).collect())?;
+    Ok((value, d_c1, d_c2))
+}
