@@ -31,8 +31,9 @@ if [ -f python/pyproject.toml ]; then
   # shellcheck disable=SC1091
   . "$root/.venv/bin/activate"
   python -m pytest -q python/tests
-  python -m mypy.stubtest semiactive._native --allowlist python/stubtest-allowlist.txt 2>/dev/null \
-    || python -m mypy.stubtest semiactive._native
+  step "python: stubs against the binary (mypy.stubtest), strict mypy of the package"
+  python -m mypy.stubtest semiactive._native
+  (cd python && python -m mypy)
 fi
 
 if [ -f benches/hs/check_transcription.py ]; then

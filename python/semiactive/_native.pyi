@@ -23,6 +23,7 @@ __all__ = [
     "SolverError",
     "UnknownNameError",
     "__version__",
+    "check_band",
     "frequency_response",
     "output_unit",
     "variance",
@@ -177,3 +178,4 @@ def frequency_response(
     car: QuarterCar, c1: float, c2: float, output: str, freqs_hz: ArrayLike
 ) -> NDArray[np.complex128]: ...
 def output_unit(output: str) -> str: ...
+def check_band(band: _Band = None) -> Tuple[float, Optional[float]]: ...

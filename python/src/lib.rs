@@ -41,6 +41,15 @@ mod _native {
         crate::args::output(output).map(Output::unit)
     }
 
+    /// A frequency band checked and normalised: None (the full band) or a pair (f1_hz, f2_hz)
+    /// in Hz with f2_hz None for infinity, returned as (f1_hz, f2_hz or None). Raises BandError
+    /// for an invalid interval (0 <= f1 < f2 <= inf is required), TypeError for a non-pair.
+    #[pyfunction]
+    #[pyo3(signature = (band=None))]
+    fn check_band(band: Option<&Bound<'_, PyAny>>) -> PyResult<(f64, Option<f64>)> {
+        crate::args::band(band).map(crate::args::band_tuple)
+    }
+
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
         let names: Vec<&str> = Output::ALL.iter().map(|o| o.name()).collect();

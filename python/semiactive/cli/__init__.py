@@ -1,0 +1,48 @@
+"""The ``semiactive`` command line (also ``python -m semiactive``).
+
+Subcommands:
+
+- ``paper --out DIR``: reproduce the paper's Table 4 and Figures 3, 5, 6 (needs the damping
+  optimiser);
+- ``schedule``: optimise a damping schedule for a vehicle and export it as JSON, Rust and C
+  (needs the damping optimiser);
+- ``simulate``: closed-loop run on a road that changes class (needs the controller and the
+  time-domain simulation);
+- ``variances``: the variance (or RMS) table of a car on the roads, full band or per band.
+
+The vehicle and settings come from ``--config FILE`` (TOML or JSON, see
+:mod:`semiactive.settings`) and flags, which override the file. Exit status: 0 on success, 1 on
+bad input (one line on stderr naming the problem), 2 on a usage error or for a command that this
+build cannot run yet.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import List, Optional
+
+from semiactive.cli.parser import build_parser
+
+EXIT_OK = 0
+EXIT_BAD_INPUT = 1
+EXIT_USAGE = 2
+EXIT_UNAVAILABLE = 2
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """Runs the command line with ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # argparse: --help (0) or a usage error (2)
+        return int(e.code) if isinstance(e.code, int) else EXIT_USAGE
+    try:
+        status: int = args.handler(args)
+        return status
+    except (ValueError, OSError) as e:  # SemiactiveError is a ValueError
+        message = " ".join(str(e).split()) or type(e).__name__
+        print(f"semiactive {args.command}: error: {message}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"semiactive {args.command}: interrupted", file=sys.stderr)
+        return 130

@@ -1,0 +1,155 @@
+"""The command line: parsing, the variances table, the commands that are not available yet
+(exit 2 with their message) and one-line errors on bad input (exit 1)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import List
+
+import pytest
+
+import semiactive as sa
+from semiactive.cli import main
+from semiactive.cli.parser import build_parser
+
+
+def run(capsys, argv: List[str]):  # type: ignore[no-untyped-def]
+    code = main(argv)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_parser_knows_the_commands() -> None:
+    p = build_parser()
+    a = p.parse_args(["paper", "--out", "figs"])
+    assert a.command == "paper" and a.out == "figs"
+    a = p.parse_args(["schedule", "--config", "car.toml", "--fd-max", "2500", "--format", "json"])
+    assert (a.command, a.config, a.fd_max, a.format) == ("schedule", "car.toml", 2500.0, "json")
+    a = p.parse_args(["simulate", "--duration", "5", "--road", "asphalt", "--road", "rough"])
+    assert (a.duration, a.roads) == (5.0, ["asphalt", "rough"])
+    a = p.parse_args(["variances", "--band", "4", "8", "--band", "12", "inf", "--rms"])
+    assert a.bands == [["4", "8"], ["12", "inf"]] and a.rms
+
+
+def test_variances_table(capsys) -> None:  # type: ignore[no-untyped-def]
+    code, out, err = run(capsys, ["variances"])
+    assert code == 0, err
+    assert "full band" in out and "sprung_accel [(m/s^2)^2]" in out
+    for name in ("asphalt", "concrete", "rough"):
+        assert name in out
+    # the asphalt row carries the API's numbers
+    v = sa.variances(sa.QuarterCar(), sa.Road.asphalt(), 20.0, 1000.0, 4000.0)
+    row = next(line for line in out.splitlines() if line.startswith("asphalt"))
+    assert f"{v['sprung_accel']:.4e}" in row and f"{v['dynamic_load']:.4e}" in row
+
+
+def test_variances_json_matches_the_api(capsys) -> None:  # type: ignore[no-untyped-def]
+    code, out, _ = run(
+        capsys,
+        ["variances", "--json", "--rms", "--all-bands", "--ms", "450", "--speed", "15",
+         "--c1", "500", "--c2", "2500", "--road", "rough", "--road", "D"],
+    )
+    assert code == 0
+    doc = json.loads(out)
+    assert doc["quantity"] == "rms" and doc["car"]["ms"] == 450.0
+    assert [t["band"] for t in doc["tables"]] == [[0.0, None], [0.0, 4.0], [4.0, 8.0], [8.0, 12.0], [12.0, None]]
+    car = sa.QuarterCar(ms=450.0)
+    for table in doc["tables"]:
+        band = tuple(table["band"])
+        for row, road in zip(table["rows"], [sa.Road.rough(), sa.Road.iso8608("D")]):
+            want = sa.variances(car, road, 15.0, 500.0, 2500.0, band=band)
+            for name in sa.OUTPUTS:
+                assert row["values"][name] == pytest.approx(want[name] ** 0.5, rel=1e-15)
+
+
+def test_variances_from_a_config_file(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    cfg = tmp_path / "car.toml"
+    cfg.write_text('[vehicle]\nms = 480\n[settings]\nspeed = 12.5\nroads = ["concrete"]\nc1 = 1500\nc2 = 0\n')
+    code, out, _ = run(capsys, ["variances", "--config", str(cfg), "--json"])
+    assert code == 0
+    doc = json.loads(out)
+    assert (doc["car"]["ms"], doc["speed"], doc["c1"], doc["c2"]) == (480.0, 12.5, 1500.0, 0.0)
+    want = sa.variances(sa.QuarterCar(ms=480.0), sa.Road.concrete(), 12.5, 1500.0, 0.0)
+    assert doc["tables"][0]["rows"][0]["values"] == want
+
+
+@pytest.mark.parametrize(
+    "argv, needs",
+    [
+        (["paper", "--out", "OUT"], "damping optimiser"),
+        (["schedule", "--out", "OUT"], "damping optimiser"),
+        (["simulate", "--out", "OUT"], "controller"),
+    ],
+)
+def test_commands_not_available_yet_exit_2(capsys, tmp_path: Path, argv, needs: str) -> None:  # type: ignore[no-untyped-def]
+    argv = [str(tmp_path / a) if a == "OUT" else a for a in argv]
+    code, out, err = run(capsys, argv)
+    assert code == 2
+    assert out == ""
+    assert err.count("\n") == 1
+    assert f"semiactive {argv[0]}: not available yet" in err and needs in err
+    assert not any(tmp_path.iterdir()), "nothing may be written"
+
+
+@pytest.mark.parametrize(
+    "argv, match",
+    [
+        (["variances", "--ms", "-1"], "ms must be positive and finite"),
+        (["variances", "--speed", "nan"], "speed must be positive"),
+        (["variances", "--c1", "0", "--c2", "0"], "undamped"),
+        (["variances", "--c1", "-5"], "c1 must be finite and >= 0"),
+        (["variances", "--road", "gravel"], 'unknown road "gravel"'),
+        (["variances", "--band", "8", "4"], "f1 must be below f2"),
+        (["variances", "--band", "x", "4"], "--band F1 must be a number"),
+        (["variances", "--config", "/nonexistent/car.toml"], "cannot read"),
+        (["schedule", "--kt", "0"], "kt must be positive"),
+        (["paper", "--out", "x", "--config", "/nonexistent/car.json"], "cannot read"),
+        (["simulate", "--duration", "-1"], "--duration must be positive"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_1(capsys, argv, match: str) -> None:  # type: ignore[no-untyped-def]
+    code, out, err = run(capsys, argv)
+    assert code == 1, err
+    assert out == ""
+    assert err.count("\n") == 1 and err.startswith(f"semiactive {argv[0]}: error: ")
+    assert match in err
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [[], ["bogus"], ["paper"], ["variances", "--ms"], ["variances", "--ms", "heavy"], ["variances", "--band", "1"]],
+)
+def test_usage_errors_exit_2_in_one_line(capsys, argv) -> None:  # type: ignore[no-untyped-def]
+    code, out, err = run(capsys, argv)
+    assert code == 2
+    assert err.count("\n") == 1 and "error:" in err
+
+
+def test_help_and_version(capsys) -> None:  # type: ignore[no-untyped-def]
+    code, out, _ = run(capsys, ["--help"])
+    assert code == 0 and "paper" in out and "schedule" in out and "simulate" in out
+    code, out, _ = run(capsys, ["--version"])
+    assert code == 0 and out.strip() == f"semiactive {sa.__version__}"
+
+
+def _console_script() -> str:
+    exe = shutil.which("semiactive", path=os.path.dirname(sys.executable))
+    assert exe, "the console script 'semiactive' is not installed beside the interpreter"
+    return exe
+
+
+@pytest.mark.parametrize("launcher", ["console", "module"])
+def test_entry_points_run(tmp_path: Path, launcher: str) -> None:
+    cmd = [_console_script()] if launcher == "console" else [sys.executable, "-m", "semiactive"]
+    ok = subprocess.run(cmd + ["variances", "--road", "asphalt"], capture_output=True, text=True, cwd=tmp_path)
+    assert ok.returncode == 0, ok.stderr
+    assert "asphalt" in ok.stdout
+    na = subprocess.run(cmd + ["paper", "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=tmp_path)
+    assert na.returncode == 2 and "not available yet" in na.stderr
+    bad = subprocess.run(cmd + ["variances", "--ms", "-1"], capture_output=True, text=True, cwd=tmp_path)
+    assert bad.returncode == 1 and bad.stderr.count("\n") == 1
