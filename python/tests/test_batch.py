@@ -94,8 +94,9 @@ def test_the_inputs_are_not_modified() -> None:
 
 
 def test_gil_is_released_during_a_batch() -> None:
-    """While a large batch runs in a worker thread, the main thread keeps running: it would be
-    blocked for the whole call if the GIL were held."""
+    """While a large batch runs in a worker thread, the main thread keeps running. If the GIL
+    were held during the computation, the main thread would stall for the whole of it: the
+    longest gap between its ticks would span most of the call."""
     c2 = np.linspace(1.0, 4000.0, 400_000)
     window = {}
 
@@ -112,6 +113,10 @@ def test_gil_is_released_during_a_batch() -> None:
         time.sleep(0)
     worker.join()
     start, end = window["start"], window["end"]
-    assert end - start > 0.02, "the batch was too quick to tell"
-    during = [t for t in ticks if start < t < end]
-    assert len(during) >= 10, f"main thread ran {len(during)} times in {end - start:.3f} s"
+    duration = end - start
+    assert duration > 0.05, "the batch was too quick to tell"
+    inside = [start] + [t for t in ticks if start < t < end] + [end]
+    longest_gap = max(b - a for a, b in zip(inside, inside[1:]))
+    assert longest_gap < 0.5 * duration, (
+        f"the main thread stalled for {longest_gap:.3f} s of a {duration:.3f} s call"
+    )
