@@ -1,0 +1,225 @@
+//! Solver settings: one flat struct, one documented default per field, validated before use.
+
+use super::error::SettingsError;
+
+/// Settings of the SQP solver. Every field has a default ([`SqpSettings::default`]); a value is
+/// checked by [`SqpSettings::validate`] (called by [`crate::sqp::SqpSolver::new`]).
+///
+/// Termination (see [`crate::sqp::KktResiduals`]) is declared when, at the current point `x` with
+/// the multipliers of the QP solved there,
+///
+/// - stationarity `||grad_x L||_inf <= stationarity_tol_abs + stationarity_tol_rel * S_d`, where
+///   `S_d = max(||grad f||_inf, max_i |lambda_i| ||grad c_i||_inf, ||z||_inf)` is the size of the
+///   largest term that the gradient of the Lagrangian sums;
+/// - primal feasibility `max_i violation_i <= feasibility_tol` (absolute, in the constraints' own
+///   units; bounds always hold);
+/// - complementarity `max_i |lambda_i c_i(x)| <= complementarity_tol_abs +
+///   complementarity_tol_rel * max(1, |f(x)|)` (bounds included).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SqpSettings {
+    /// Maximum number of SQP iterations (accepted steps). Default `200`.
+    pub max_iterations: usize,
+    /// Maximum number of points at which the function values are evaluated. Default `10_000`.
+    pub max_function_evaluations: usize,
+    /// Absolute stationarity tolerance on `||grad_x L||_inf`. Default `1e-8`.
+    pub stationarity_tol_abs: f64,
+    /// Relative stationarity tolerance (times `S_d`, see above). Default `1e-8`.
+    pub stationarity_tol_rel: f64,
+    /// Absolute tolerance on the largest constraint violation. Default `1e-8`.
+    pub feasibility_tol: f64,
+    /// Absolute complementarity tolerance on `max |lambda_i c_i(x)|`. Default `1e-8`.
+    pub complementarity_tol_abs: f64,
+    /// Relative complementarity tolerance (times `max(1, |f|)`). Default `1e-8`.
+    pub complementarity_tol_rel: f64,
+    /// Armijo sufficient-decrease constant `eta` of the merit line search, in `(0, 0.5)`.
+    /// Default `1e-4`.
+    pub armijo: f64,
+    /// Smallest factor by which one backtracking step shrinks the step length, in `(0, 1)`.
+    /// Default `0.1`.
+    pub backtrack_min: f64,
+    /// Largest factor by which one backtracking step shrinks the step length, in
+    /// `[backtrack_min, 1)`. Default `0.5`.
+    pub backtrack_max: f64,
+    /// Smallest step length the line search tries before it gives up. Default `1e-10`.
+    pub min_step_length: f64,
+    /// Powell's damping threshold: BFGS pairs with `s^T y < damping * s^T B s` are damped.
+    /// In `(0, 1)`. Default `0.2`.
+    pub bfgs_damping: f64,
+    /// Rescale the initial Hessian `B_0 = I` to `(y^T y / s^T y) I` before the first update
+    /// (Shanno-Phua), and reset to the latest such scaling. Default `true`.
+    pub bfgs_initial_scaling: bool,
+    /// The l1 penalty is kept at least `(1 + penalty_margin) ||lambda||_inf`. Default `0.5`.
+    pub penalty_margin: f64,
+    /// First penalty of the elastic QP, relative to `max(1, ||grad f||_inf)`. Default `10`.
+    pub elastic_penalty_initial: f64,
+    /// Largest elastic penalty; beyond it the solver takes pure feasibility-restoration steps.
+    /// Default `1e10`.
+    pub elastic_penalty_max: f64,
+    /// Try a second-order correction when a full step is rejected (against the Maratos effect).
+    /// Default `true`.
+    pub second_order_correction: bool,
+    /// A point whose l1 violation `theta` the linearised constraints cannot reduce by more than
+    /// `infeasibility_tol * max(1, theta)` is a stationary point of the violation: the solve
+    /// ends `Infeasible` there if it is not feasible. Default `1e-9`.
+    pub infeasibility_tol: f64,
+    /// Relative threshold that classifies an interior-point QP row as active (slack) or its
+    /// multiplier as zero. Default `1e-7`.
+    pub active_set_tol: f64,
+    /// Iteration limit of one Clarabel QP solve. Default `100`.
+    pub qp_max_iterations: u32,
+    /// Gap and feasibility tolerance of the Clarabel QP solves. Default `1e-10`.
+    pub qp_tol: f64,
+    /// Ask the problem for derivatives together with the values at every trial point (one
+    /// `evaluate` call per point, for problems that compute both in one go); otherwise
+    /// derivatives are asked for only at accepted points. Default `false`.
+    pub derivatives_with_values: bool,
+}
+
+impl Default for SqpSettings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 200,
+            max_function_evaluations: 10_000,
+            stationarity_tol_abs: 1e-8,
+            stationarity_tol_rel: 1e-8,
+            feasibility_tol: 1e-8,
+            complementarity_tol_abs: 1e-8,
+            complementarity_tol_rel: 1e-8,
+            armijo: 1e-4,
+            backtrack_min: 0.1,
+            backtrack_max: 0.5,
+            min_step_length: 1e-10,
+            bfgs_damping: 0.2,
+            bfgs_initial_scaling: true,
+            penalty_margin: 0.5,
+            elastic_penalty_initial: 10.0,
+            elastic_penalty_max: 1e10,
+            second_order_correction: true,
+            infeasibility_tol: 1e-9,
+            active_set_tol: 1e-7,
+            qp_max_iterations: 100,
+            qp_tol: 1e-10,
+            derivatives_with_values: false,
+        }
+    }
+}
+
+fn positive(field: &'static str, value: f64) -> Result<(), SettingsError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(SettingsError::new(field, value, "must be finite and > 0"))
+    }
+}
+
+fn non_negative(field: &'static str, value: f64) -> Result<(), SettingsError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(SettingsError::new(field, value, "must be finite and >= 0"))
+    }
+}
+
+fn open_unit(field: &'static str, value: f64, upper: f64) -> Result<(), SettingsError> {
+    if value > 0.0 && value < upper {
+        Ok(())
+    } else {
+        Err(SettingsError::new(field, value, "out of its open interval"))
+    }
+}
+
+impl SqpSettings {
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        if self.max_iterations == 0 {
+            return Err(SettingsError::new("max_iterations", 0.0, "must be >= 1"));
+        }
+        if self.max_function_evaluations == 0 {
+            return Err(SettingsError::new("max_function_evaluations", 0.0, "must be >= 1"));
+        }
+        non_negative("stationarity_tol_abs", self.stationarity_tol_abs)?;
+        non_negative("stationarity_tol_rel", self.stationarity_tol_rel)?;
+        positive("feasibility_tol", self.feasibility_tol)?;
+        non_negative("complementarity_tol_abs", self.complementarity_tol_abs)?;
+        non_negative("complementarity_tol_rel", self.complementarity_tol_rel)?;
+        if self.stationarity_tol_abs == 0.0 && self.stationarity_tol_rel == 0.0 {
+            return Err(SettingsError::new("stationarity_tol_abs", 0.0, "abs and rel both zero"));
+        }
+        if self.complementarity_tol_abs == 0.0 && self.complementarity_tol_rel == 0.0 {
+            return Err(SettingsError::new(
+                "complementarity_tol_abs",
+                0.0,
+                "abs and rel both zero",
+            ));
+        }
+        open_unit("armijo", self.armijo, 0.5)?;
+        open_unit("backtrack_min", self.backtrack_min, 1.0)?;
+        open_unit("backtrack_max", self.backtrack_max, 1.0)?;
+        if self.backtrack_max < self.backtrack_min {
+            return Err(SettingsError::new(
+                "backtrack_max",
+                self.backtrack_max,
+                "must be >= backtrack_min",
+            ));
+        }
+        open_unit("min_step_length", self.min_step_length, 1.0)?;
+        open_unit("bfgs_damping", self.bfgs_damping, 1.0)?;
+        non_negative("penalty_margin", self.penalty_margin)?;
+        positive("elastic_penalty_initial", self.elastic_penalty_initial)?;
+        positive("elastic_penalty_max", self.elastic_penalty_max)?;
+        if self.elastic_penalty_max < self.elastic_penalty_initial {
+            return Err(SettingsError::new(
+                "elastic_penalty_max",
+                self.elastic_penalty_max,
+                "must be >= elastic_penalty_initial",
+            ));
+        }
+        positive("infeasibility_tol", self.infeasibility_tol)?;
+        open_unit("active_set_tol", self.active_set_tol, 1.0)?;
+        if self.qp_max_iterations == 0 {
+            return Err(SettingsError::new("qp_max_iterations", 0.0, "must be >= 1"));
+        }
+        open_unit("qp_tol", self.qp_tol, 1.0)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_settings_are_valid() {
+        assert_eq!(SqpSettings::default().validate(), Ok(()));
+    }
+
+    #[test]
+    fn bad_fields_are_named() {
+        let cases: Vec<(SqpSettings, &str)> = vec![
+            (SqpSettings { max_iterations: 0, ..Default::default() }, "max_iterations"),
+            (SqpSettings { feasibility_tol: f64::NAN, ..Default::default() }, "feasibility_tol"),
+            (SqpSettings { feasibility_tol: 0.0, ..Default::default() }, "feasibility_tol"),
+            (SqpSettings { armijo: 0.7, ..Default::default() }, "armijo"),
+            (
+                SqpSettings { backtrack_min: 0.6, backtrack_max: 0.5, ..Default::default() },
+                "backtrack_max",
+            ),
+            (SqpSettings { bfgs_damping: 1.0, ..Default::default() }, "bfgs_damping"),
+            (SqpSettings { qp_tol: -1.0, ..Default::default() }, "qp_tol"),
+            (SqpSettings { elastic_penalty_max: 1.0, ..Default::default() }, "elastic_penalty_max"),
+            (
+                SqpSettings {
+                    stationarity_tol_abs: 0.0,
+                    stationarity_tol_rel: 0.0,
+                    ..Default::default()
+                },
+                "stationarity_tol_abs",
+            ),
+        ];
+        for (settings, field) in cases {
+            let err = settings.validate().unwrap_err();
+            assert_eq!(err.field, field);
+            assert!(err.to_string().contains(field), "{err}");
+        }
+    }
+}
