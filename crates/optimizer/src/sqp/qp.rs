@@ -733,9 +733,9 @@ mod tests {
     const SETTINGS: QpSettings =
         QpSettings { max_iterations: 100, tolerance: 1e-10, active_set_tol: 1e-7 };
 
-    /// min (d0 - 1)^2 + (d1 - 2)^2 (as 1/2 d^T 2I d - 2 d0 - 4 d1) s.t. d0 + d1 <= 1 (g = 1 - d0 - d1
-    /// >= 0), d0 = 0.25 (h = d0 - 0.25), d1 <= 10: solution d = (0.25, 0.75), lambda = 2.5,
-    /// and the stationarity 2 d - (2, 4) + lambda (1, 1) - mu (1, 0) = 0 gives mu = 1.
+    /// min (d0 - 1)^2 + (d1 - 2)^2 (as 1/2 d^T 2I d - 2 d0 - 4 d1) s.t. g = 1 - d0 - d1 >= 0,
+    /// h = d0 - 0.25 = 0, d1 <= 10: solution d = (0.25, 0.75), lambda = 2.5, and the
+    /// stationarity 2 d - (2, 4) + lambda (1, 1) - mu (1, 0) = 0 gives mu = 1.
     fn small() -> Data {
         Data {
             hessian: DMatrix::identity(2, 2) * 2.0,

@@ -50,6 +50,10 @@ pub struct SqpSettings {
     pub bfgs_initial_scaling: bool,
     /// The l1 penalty is kept at least `(1 + penalty_margin) ||lambda||_inf`. Default `0.5`.
     pub penalty_margin: f64,
+    /// A plain-QP step whose multipliers exceed this, relative to `max(1, ||grad f||_inf)`, is
+    /// treated as coming from a nearly inconsistent linearisation: the elastic QP is solved
+    /// instead. Default `1e6`.
+    pub elastic_multiplier_limit: f64,
     /// First penalty of the elastic QP, relative to `max(1, ||grad f||_inf)`. Default `10`.
     pub elastic_penalty_initial: f64,
     /// Largest elastic penalty; beyond it the solver takes pure feasibility-restoration steps.
@@ -92,6 +96,7 @@ impl Default for SqpSettings {
             bfgs_damping: 0.2,
             bfgs_initial_scaling: true,
             penalty_margin: 0.5,
+            elastic_multiplier_limit: 1e6,
             elastic_penalty_initial: 10.0,
             elastic_penalty_max: 1e10,
             second_order_correction: true,
@@ -165,6 +170,7 @@ impl SqpSettings {
         open_unit("min_step_length", self.min_step_length, 1.0)?;
         open_unit("bfgs_damping", self.bfgs_damping, 1.0)?;
         non_negative("penalty_margin", self.penalty_margin)?;
+        positive("elastic_multiplier_limit", self.elastic_multiplier_limit)?;
         positive("elastic_penalty_initial", self.elastic_penalty_initial)?;
         positive("elastic_penalty_max", self.elastic_penalty_max)?;
         if self.elastic_penalty_max < self.elastic_penalty_initial {

@@ -32,7 +32,7 @@
 
 use std::ops::ControlFlow;
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 
 use super::bfgs::DampedBfgs;
 use super::error::{SettingsError, SolveError};
@@ -184,8 +184,11 @@ impl SqpSolver {
             merit: L1Merit { penalty: 0.0, objective_weight: 1.0 },
             kkt: KktResiduals::default(),
         };
+        let qp_solves_before = run.ws.qp.plain.solves + run.ws.qp.elastic.solves;
         let status = run.iterate(x0, &mut callback)?;
-        Ok(run.solution(status))
+        let mut solution = run.solution(status);
+        solution.qp_solves -= qp_solves_before;
+        Ok(solution)
     }
 }
 
@@ -219,6 +222,8 @@ struct PointState {
     corrected_inequalities: DVector<f64>,
     corrected_equalities: DVector<f64>,
     bfgs: DampedBfgs,
+    /// `I`, the Hessian of the feasibility QP.
+    identity: DMatrix<f64>,
 }
 
 /// The two QP forms and the steps they produce.
@@ -250,6 +255,7 @@ impl Workspace {
                 corrected_inequalities: DVector::zeros(mi),
                 corrected_equalities: DVector::zeros(me),
                 bfgs: DampedBfgs::new(n, settings.bfgs_damping, settings.bfgs_initial_scaling),
+                identity: DMatrix::identity(n, n),
             },
             x_trial: DVector::zeros(n),
             trial: Evaluation::zeros(n, mi, me),
@@ -489,7 +495,9 @@ impl<P: NonlinearProgram> Run<'_, P> {
 
     fn qp_input<'b>(ws: &'b PointState, weight: f64, rho: f64, corrected: bool) -> QpInput<'b> {
         QpInput {
-            hessian: ws.bfgs.matrix(),
+            // The feasibility QP (w = 0) measures the violation's own first-order decrease: its
+            // Hessian must not carry the Lagrangian's (possibly huge) multipliers.
+            hessian: if weight == 0.0 { &ws.identity } else { ws.bfgs.matrix() },
             gradient: &ws.current.gradient,
             objective_weight: weight,
             inequalities: if corrected {
@@ -512,7 +520,11 @@ impl<P: NonlinearProgram> Run<'_, P> {
         let ws = &mut *self.ws;
         let input = Self::qp_input(&ws.point, 1.0, 0.0, false);
         let outcome = ws.qp.plain.solve(&input, &mut ws.qp.step);
-        if outcome.is_usable() {
+        // Multipliers beyond the largest elastic penalty mean a nearly inconsistent
+        // linearisation: the elastic QP bounds them instead.
+        let limit = settings.elastic_multiplier_limit * ws.point.current.gradient.amax().max(1.0);
+        let bounded = ws.qp.step.multipliers.constraint_norm_inf() <= limit;
+        if outcome.is_usable() && bounded {
             let lin = linearised_violation(&ws.point.current, &ws.qp.step.d);
             self.merit.raise_for_multipliers(
                 ws.qp.step.multipliers.constraint_norm_inf(),
@@ -540,7 +552,11 @@ impl<P: NonlinearProgram> Run<'_, P> {
         let theta = l1_violation(&ws.point.current);
         let lin_tol = (1e-3 * settings.feasibility_tol).max(1e-12 * theta);
         let gradient_scale = ws.point.current.gradient.amax().max(1.0);
-        let mut rho = self.merit.penalty.max(settings.elastic_penalty_initial * gradient_scale);
+        let mut rho = self
+            .merit
+            .penalty
+            .max(settings.elastic_penalty_initial * gradient_scale)
+            .min(settings.elastic_penalty_max);
         let mut best_feasibility: Option<f64> = None;
         while rho <= settings.elastic_penalty_max {
             let input = Self::qp_input(&ws.point, 1.0, rho, false);
@@ -645,7 +661,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
         let theta0 = l1_violation(&self.ws.point.current);
         let gd = self.ws.point.current.gradient.dot(&self.ws.qp.step.d);
         let slope = merit.directional_derivative(gd, theta0, lin_violation);
-        if !(slope < 0.0) || self.ws.qp.step.d.amax() == 0.0 {
+        if slope.is_nan() || slope >= 0.0 || self.ws.qp.step.d.amax() == 0.0 {
             return Ok(SearchOutcome::Failed);
         }
         let request = self.trial_request();
@@ -670,15 +686,14 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 && self.constrained()
                 && l1_violation(&self.ws.trial) > theta0
                 && self.budget_left()
+                && self.second_order_correction(form, elastic_penalty)
             {
-                if self.second_order_correction(form, elastic_penalty) {
-                    Self::set_trial(self.ws, 1.0, true);
-                    self.evaluate_trial(request)?;
-                    if self.ws.trial.values_are_finite()
-                        && search.accepts(phi0, slope, 1.0, merit.value(&self.ws.trial))
-                    {
-                        return Ok(SearchOutcome::Accepted { alpha: 1.0, corrected: true });
-                    }
+                Self::set_trial(self.ws, 1.0, true);
+                self.evaluate_trial(request)?;
+                if self.ws.trial.values_are_finite()
+                    && search.accepts(phi0, slope, 1.0, merit.value(&self.ws.trial))
+                {
+                    return Ok(SearchOutcome::Accepted { alpha: 1.0, corrected: true });
                 }
             }
             match search.next_step(phi0, slope, alpha, phi) {
