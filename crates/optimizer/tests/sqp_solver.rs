@@ -11,21 +11,26 @@ use hs_support::{HsAdapter, disc4, hs71};
 use nalgebra::{DMatrix, DVector};
 use semiactive_optimizer::sqp::*;
 
+/// Writes a vector function of `x`.
+type VecFn = fn(&DVector<f64>, &mut DVector<f64>);
+/// Writes a Jacobian at `x`.
+type MatFn = fn(&DVector<f64>, &mut DMatrix<f64>);
+
 /// A small problem built from closures-free plain data, with knobs for the tests.
 #[derive(Default)]
 struct Toy {
     n: usize,
     /// Objective and gradient.
     f: Option<fn(&DVector<f64>) -> f64>,
-    df: Option<fn(&DVector<f64>, &mut DVector<f64>)>,
+    df: Option<VecFn>,
     /// Inequalities g >= 0 and their Jacobian.
     mi: usize,
-    g: Option<fn(&DVector<f64>, &mut DVector<f64>)>,
-    dg: Option<fn(&DVector<f64>, &mut DMatrix<f64>)>,
+    g: Option<VecFn>,
+    dg: Option<MatFn>,
     /// Equalities h = 0 and their Jacobian.
     me: usize,
-    h: Option<fn(&DVector<f64>, &mut DVector<f64>)>,
-    dh: Option<fn(&DVector<f64>, &mut DMatrix<f64>)>,
+    h: Option<VecFn>,
+    dh: Option<MatFn>,
     lower: Option<Vec<f64>>,
     upper: Option<Vec<f64>>,
     /// Abort with this message at the given objective call (1-based).
