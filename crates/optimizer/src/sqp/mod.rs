@@ -59,6 +59,7 @@ mod iteration;
 mod kkt;
 mod line_search;
 mod merit;
+mod polish;
 mod problem;
 mod qp;
 mod settings;

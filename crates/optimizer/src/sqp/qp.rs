@@ -38,6 +38,7 @@ use clarabel::solver::{
 };
 use nalgebra::{DMatrix, DVector};
 
+use super::polish::{CscQp, Polisher};
 use super::solution::Multipliers;
 
 /// Which QP of the two.
@@ -108,6 +109,8 @@ enum Entry {
 }
 
 const NONE: usize = usize::MAX;
+/// Steps below this, relative to `max(1, ||x||_inf)`, let polishing resolve ambiguous rows.
+const SMALL_STEP: f64 = 1e-3;
 
 /// The fixed structure of a QP form for one problem shape.
 #[derive(Clone, Debug)]
@@ -303,6 +306,10 @@ pub(crate) struct QpSubproblem {
     residual: Vec<f64>,
     /// Cholesky buffer for the unconstrained case.
     cholesky: DMatrix<f64>,
+    /// Active-set polishing scratch.
+    polisher: Polisher,
+    /// Number of solves whose interior-point solution was replaced by the polished one.
+    pub(crate) polished: usize,
     /// Number of QP solves run (including retries).
     pub(crate) solves: usize,
 }
@@ -333,6 +340,8 @@ impl QpSubproblem {
             z: vec![0.0; m],
             residual: vec![0.0; nv.max(m)],
             cholesky: if m == 0 { DMatrix::zeros(nv, nv) } else { DMatrix::zeros(0, 0) },
+            polisher: Polisher::new(nv, m),
+            polished: 0,
             solves: 0,
             layout,
             settings,
@@ -579,6 +588,15 @@ impl QpSubproblem {
         }
         let status = self.run_primary();
         let mut outcome = self.classify(status);
+        if std::env::var("SQP_DEBUG").is_ok() {
+            eprintln!(
+                "    qp {:?} {:?} -> {:?} it {}",
+                self.layout.form,
+                status,
+                outcome,
+                self.solver.as_ref().map(|s| s.solution.iterations).unwrap_or(0)
+            );
+        }
         let infeasible_elastic =
             outcome == QpOutcome::Infeasible && self.layout.form == QpForm::Elastic;
         if outcome == QpOutcome::Failed || infeasible_elastic {
@@ -590,9 +608,33 @@ impl QpSubproblem {
             }
         }
         if outcome.is_usable() {
+            let n = self.layout.n;
+            let step_norm = self.v[..n].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let x_norm = input.x.amax().max(1.0);
+            self.polish(step_norm <= SMALL_STEP * x_norm);
             self.extract(input, step);
         }
         outcome
+    }
+
+    fn polish(&mut self, resolve_ambiguous: bool) {
+        let l = &self.layout;
+        let qp = CscQp {
+            num_vars: l.num_vars,
+            num_rows: l.num_rows,
+            num_zero_rows: l.num_zero_rows,
+            p_colptr: &l.p_colptr,
+            p_rowval: &l.p_rowval,
+            p_nz: &self.p_nz,
+            a_colptr: &l.a_colptr,
+            a_rowval: &l.a_rowval,
+            a_nz: &self.a_nz,
+            q: &self.q,
+            b: &self.b,
+        };
+        if self.polisher.polish(&qp, resolve_ambiguous, &mut self.v, &mut self.s, &mut self.z) {
+            self.polished += 1;
+        }
     }
 
     /// No rows at all (no constraints, no bounds): `d = -B^{-1} w grad f` by an in-place

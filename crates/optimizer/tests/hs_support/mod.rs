@@ -6,7 +6,7 @@
 use std::cell::RefCell;
 
 use nalgebra::{DMatrix, DVector};
-use semiactive_hs_suite::HsProblem;
+use semiactive_hs_suite::{HsProblem, ProblemKind};
 use semiactive_optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient,
     NonlinearProgram, Objective, ProblemSize,
@@ -146,80 +146,9 @@ impl NonlinearProgram for HsAdapter<'_> {
 // ---------------------------------------------------------------------------------------------
 // Problems of our own, in the HsProblem format.
 
-fn hs71_f(x: &[f64]) -> f64 {
-    x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2]
-}
-fn hs71_g(x: &[f64], g: &mut [f64]) {
-    g[0] = x[3] * (2.0 * x[0] + x[1] + x[2]);
-    g[1] = x[0] * x[3];
-    g[2] = x[0] * x[3] + 1.0;
-    g[3] = x[0] * (x[0] + x[1] + x[2]);
-}
-fn hs71_c(x: &[f64], c: &mut [f64]) {
-    c[0] = x.iter().map(|v| v * v).sum::<f64>() - 40.0;
-    c[1] = x[0] * x[1] * x[2] * x[3] - 25.0;
-}
-fn hs71_j(x: &[f64], j: &mut [f64]) {
-    for k in 0..4 {
-        j[k] = 2.0 * x[k];
-    }
-    j[4] = x[1] * x[2] * x[3];
-    j[5] = x[0] * x[2] * x[3];
-    j[6] = x[0] * x[1] * x[3];
-    j[7] = x[0] * x[1] * x[2];
-}
-
-/// HS71: min x1 x4 (x1 + x2 + x3) + x3 s.t. x1 x2 x3 x4 >= 25, sum x_i^2 = 40, 1 <= x <= 5.
+/// HS71 from the suite.
 pub fn hs71() -> HsProblem {
-    HsProblem {
-        number: 71,
-        n: 4,
-        num_eq: 1,
-        num_ineq: 1,
-        lower: vec![1.0; 4],
-        upper: vec![5.0; 4],
-        x0: vec![1.0, 5.0, 5.0, 1.0],
-        f_star: 17.0140172891,
-        x_star: Some(vec![1.0, 4.7429994, 3.8211503, 1.3794082]),
-        objective: hs71_f,
-        gradient: hs71_g,
-        constraints: hs71_c,
-        constraint_jacobian: hs71_j,
-    }
-}
-
-fn hs6_f(x: &[f64]) -> f64 {
-    (1.0 - x[0]).powi(2)
-}
-fn hs6_g(x: &[f64], g: &mut [f64]) {
-    g[0] = -2.0 * (1.0 - x[0]);
-    g[1] = 0.0;
-}
-fn hs6_c(x: &[f64], c: &mut [f64]) {
-    c[0] = 10.0 * (x[1] - x[0] * x[0]);
-}
-fn hs6_j(x: &[f64], j: &mut [f64]) {
-    j[0] = -20.0 * x[0];
-    j[1] = 10.0;
-}
-
-/// HS6: min (1 - x1)^2 s.t. 10 (x2 - x1^2) = 0, from (-1.2, 1); f* = 0 at (1, 1).
-pub fn hs6() -> HsProblem {
-    HsProblem {
-        number: 6,
-        n: 2,
-        num_eq: 1,
-        num_ineq: 0,
-        lower: vec![f64::NEG_INFINITY; 2],
-        upper: vec![f64::INFINITY; 2],
-        x0: vec![-1.2, 1.0],
-        f_star: 0.0,
-        x_star: Some(vec![1.0, 1.0]),
-        objective: hs6_f,
-        gradient: hs6_g,
-        constraints: hs6_c,
-        constraint_jacobian: hs6_j,
-    }
+    semiactive_hs_suite::by_number(71).expect("HS71 is transcribed")
 }
 
 fn disc_f(x: &[f64]) -> f64 {
@@ -255,6 +184,10 @@ pub fn disc4() -> HsProblem {
     let x2 = x1 - 0.8;
     HsProblem {
         number: 0,
+        name: "disc4",
+        kind: ProblemKind::Inequality,
+        notes: "2 variables, 4 nonlinear inequalities (2 active), bounds [0, 4]; test-local.",
+        x0_feasible: false,
         n: 2,
         num_eq: 0,
         num_ineq: 4,
