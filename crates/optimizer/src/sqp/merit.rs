@@ -8,8 +8,9 @@
 //! `m(d) = sum_i max(0, -(g_i + grad g_i^T d)) + sum_i |h_i + grad h_i^T d|`, the directional
 //! derivative of `phi` is bounded by `D = w grad f^T d - nu (theta - m(d))`; for the exact QP
 //! solution `D <= -d^T B d - (nu - ||lambda||_inf) theta < 0` once `nu >= ||lambda||_inf`
-//! (Nocedal and Wright 2006, Theorem 18.2). The penalty is kept monotone within a solve:
-//! `nu <- max(nu, (1 + margin) ||lambda||_inf)`; in elastic mode `nu` is the elastic penalty.
+//! (Nocedal and Wright 2006, Theorem 18.2). The penalty follows Powell (1978):
+//! `nu <- max(r, (nu + r) / 2)` with `r = (1 + margin) ||lambda||_inf`; in elastic mode `nu` is
+//! at least the elastic penalty of the step.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -78,12 +79,12 @@ impl L1Merit {
             - self.penalty * (violation - linearised_violation)
     }
 
-    /// Raises the penalty to at least `(1 + margin) lambda_max` (monotone).
-    pub(crate) fn raise_for_multipliers(&mut self, lambda_max: f64, margin: f64) {
+    /// Powell's update: `nu <- max(r, (nu + r) / 2)` with `r = (1 + margin) lambda_max`, so `nu`
+    /// is never below what the step needs for descent but decays towards it when the multipliers
+    /// shrink (a penalty fixed at an early, large multiplier would stall a curved valley).
+    pub(crate) fn update_for_multipliers(&mut self, lambda_max: f64, margin: f64) {
         let needed = (1.0 + margin) * lambda_max;
-        if self.penalty < needed {
-            self.penalty = needed;
-        }
+        self.penalty = needed.max(0.5 * (self.penalty + needed));
     }
 }
 
@@ -132,8 +133,11 @@ mod tests {
         // B = 2I (exact Hessian) has the same solution, so d = x* - x.
         let d = DVector::from_vec(vec![0.5, 0.25]);
         let mut merit = L1Merit { penalty: 0.0, objective_weight: 1.0 };
-        merit.raise_for_multipliers(1.0, 0.5);
+        merit.update_for_multipliers(1.0, 0.5);
         assert_eq!(merit.penalty, 1.5);
+        let mut decaying = L1Merit { penalty: 10.5, objective_weight: 1.0 };
+        decaying.update_for_multipliers(1.0, 0.5);
+        assert_eq!(decaying.penalty, 6.0);
         let dd = merit.directional_derivative(
             e.gradient.dot(&d),
             l1_violation(&e),

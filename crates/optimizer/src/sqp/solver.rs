@@ -526,7 +526,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
         let bounded = ws.qp.step.multipliers.constraint_norm_inf() <= limit;
         if outcome.is_usable() && bounded {
             let lin = linearised_violation(&ws.point.current, &ws.qp.step.d);
-            self.merit.raise_for_multipliers(
+            self.merit.update_for_multipliers(
                 ws.qp.step.multipliers.constraint_norm_inf(),
                 settings.penalty_margin,
             );
@@ -565,7 +565,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
             }
             let lin = linearised_violation(&ws.point.current, &ws.qp.step.d);
             if lin <= lin_tol {
-                self.merit.raise_for_multipliers(
+                self.merit.update_for_multipliers(
                     ws.qp.step.multipliers.constraint_norm_inf(),
                     settings.penalty_margin,
                 );
