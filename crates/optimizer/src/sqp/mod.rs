@@ -67,6 +67,10 @@ mod solution;
 mod solver;
 mod status;
 
+/// The dense vector and matrix types of the API (nalgebra's), re-exported so that callers need
+/// not depend on the same nalgebra version themselves.
+pub use nalgebra::{DMatrix, DVector};
+
 pub use error::{SettingsError, SolveError};
 pub use iteration::{IterationLog, StepKind};
 pub use kkt::KktResiduals;

@@ -1,0 +1,212 @@
+//! The Hock-Schittkowski suite (`semiactive_hs_suite`): every problem from its standard start.
+//!
+//! Each problem of `all()` must end `Converged` with `|f - f*| <= 1e-6 max(1, |f*|)` and a
+//! constraint violation `<= 1e-6`, except the few recorded in [`exceptions`] with the evidence
+//! that the test re-checks: a different strict local minimum (the first-order sufficient
+//! condition: `n` active constraints with linearly independent gradients and positive
+//! multipliers, which makes the point a strict local minimiser), or a problem without KKT point.
+//! Every `infeasible()` problem must end `Infeasible`; every `hard_linearisation()` one must be
+//! solved like the main suite.
+
+mod hs_support;
+
+use hs_support::HsAdapter;
+use nalgebra::{DMatrix, DVector};
+use semiactive_hs_suite::HsProblem;
+use semiactive_optimizer::sqp::{SqpSettings, SqpSolution, SqpSolver, SqpStatus};
+
+fn solve(p: &HsProblem) -> SqpSolution {
+    let mut solver = SqpSolver::new(SqpSettings::default()).unwrap();
+    solver.solve(&HsAdapter::new(p), &DVector::from_vec(p.x0.clone())).unwrap()
+}
+
+fn relative_error(p: &HsProblem, sol: &SqpSolution) -> f64 {
+    (sol.objective - p.f_star).abs() / p.f_star.abs().max(1.0)
+}
+
+fn summary(p: &HsProblem, sol: &SqpSolution) -> String {
+    format!(
+        "HS{} {:?}: f = {:.12} (f* = {:.12}, rel. err {:.1e}), violation {:.1e}, {} it, \
+         {} f-evals, {} g-evals, x = {:?}, KKT {:?}",
+        p.number,
+        sol.status,
+        sol.objective,
+        p.f_star,
+        relative_error(p, sol),
+        sol.constraint_violation,
+        sol.iterations,
+        sol.function_evaluations,
+        sol.gradient_evaluations,
+        sol.x.as_slice(),
+        sol.kkt
+    )
+}
+
+/// Checks that `sol` is a strict local minimiser by the first-order sufficient condition:
+/// KKT holds, exactly `n` constraints (bounds included) are active, their gradients are linearly
+/// independent and all their multipliers are positive.
+fn strict_vertex_minimum(p: &HsProblem, sol: &SqpSolution) -> Result<(), String> {
+    if sol.status != SqpStatus::Converged {
+        return Err(format!("not converged: {:?}", sol.status));
+    }
+    let n = p.n;
+    let x = sol.x.as_slice();
+    let mut jac = vec![0.0; p.num_constraints() * n];
+    (p.constraint_jacobian)(x, &mut jac);
+    let c = p.constraint_values(x);
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut multipliers = Vec::new();
+    for i in 0..p.num_constraints() {
+        let is_eq = i < p.num_eq;
+        if is_eq || c[i].abs() <= 1e-7 {
+            rows.push(jac[i * n..(i + 1) * n].to_vec());
+            multipliers.push(if is_eq {
+                sol.multipliers.equalities[i].abs()
+            } else {
+                sol.multipliers.inequalities[i - p.num_eq]
+            });
+        }
+    }
+    for j in 0..n {
+        let mut e = vec![0.0; n];
+        e[j] = 1.0;
+        if (x[j] - p.lower[j]).abs() <= 1e-9 {
+            rows.push(e.clone());
+            multipliers.push(sol.multipliers.lower_bounds[j]);
+        }
+        if (p.upper[j] - x[j]).abs() <= 1e-9 {
+            rows.push(e);
+            multipliers.push(sol.multipliers.upper_bounds[j]);
+        }
+    }
+    if rows.len() != n {
+        return Err(format!("{} active constraints, need {n}", rows.len()));
+    }
+    let m = DMatrix::from_fn(n, n, |i, j| rows[i][j]);
+    let smallest = m.singular_values().min();
+    if smallest < 1e-6 {
+        return Err(format!("active gradients nearly dependent (sigma_min {smallest:.1e})"));
+    }
+    if let Some(bad) = multipliers.iter().find(|&&l| l <= 1e-6) {
+        return Err(format!("a multiplier is not positive: {bad:.1e} in {multipliers:?}"));
+    }
+    Ok(())
+}
+
+/// How a recorded exception is re-checked.
+enum Evidence {
+    /// A different strict local minimum at this point, with this objective.
+    LocalMinimum { x: &'static [f64], f: f64 },
+    /// The problem has no KKT point at its solution; the check is what we do reach.
+    NoKktPoint(fn(&HsProblem, &SqpSolution) -> Result<(), String>),
+}
+
+/// The problems whose published optimum is not reached from the standard start, with the reason.
+fn exceptions(number: u32) -> Option<(Evidence, &'static str)> {
+    match number {
+        16 => Some((
+            Evidence::LocalMinimum { x: &[-0.5, std::f64::consts::FRAC_1_SQRT_2], f: 23.144660940672622 },
+            "x0 = (-2, 1) is projected onto x1 = -0.5; the iterates stay on that bound and end at \
+             the vertex x1 = -0.5, x1 + x2^2 = 0 (f = 23.1447), a strict local minimum (two \
+             active constraints, independent gradients, positive multipliers). scipy's SLSQP ends \
+             at the same point.",
+        )),
+        20 => Some((
+            Evidence::LocalMinimum { x: &[-0.5, 0.8660254037844386], f: 40.19872981077807 },
+            "x0 = (-2, 1) is projected onto x1 = -0.5; the iterates end at the vertex x1 = -0.5, \
+             x1^2 + x2^2 = 1 (f = 40.1987), a strict local minimum; the published x* = (0.5, \
+             0.866) mirrors it. scipy's SLSQP ends at the same point.",
+        )),
+        13 => Some((
+            Evidence::NoKktPoint(|p, sol| {
+                // The iterates approach the cusp x* = (1, 0) with multipliers growing without
+                // bound; the solve ends without a KKT certificate, feasible to 1e-6, within 2e-3
+                // of f* (below it, which the cubic constraint allows at a 1e-6 violation).
+                if sol.status == SqpStatus::Converged {
+                    return Err("claims convergence although no KKT point exists".into());
+                }
+                let err = relative_error(p, sol);
+                if sol.constraint_violation > 1e-6 || err > 2e-3 {
+                    return Err(format!("violation {:.1e}, error {err:.1e}", sol.constraint_violation));
+                }
+                Ok(())
+            }),
+            "x* = (1, 0) is a cusp where no constraint qualification holds and no KKT multipliers \
+             exist (see the suite's notes), so a KKT test cannot certify it. scipy's SLSQP also \
+             fails (iteration limit, f = 0.9999933).",
+        )),
+        _ => None,
+    }
+}
+
+#[test]
+fn every_problem_reaches_the_published_optimum_or_a_recorded_exception() {
+    let mut failures = Vec::new();
+    let mut solved = 0;
+    let problems = semiactive_hs_suite::all();
+    for p in &problems {
+        let sol = solve(p);
+        let line = summary(p, &sol);
+        println!("{line}");
+        match exceptions(p.number) {
+            None => {
+                let ok = sol.status == SqpStatus::Converged
+                    && relative_error(p, &sol) <= 1e-6
+                    && sol.constraint_violation <= 1e-6
+                    && p.violation(sol.x.as_slice()) <= 1e-6;
+                if ok {
+                    solved += 1;
+                } else {
+                    failures.push(line);
+                }
+            }
+            Some((Evidence::LocalMinimum { x, f }, why)) => {
+                let near = sol.x.iter().zip(x).all(|(a, b)| (a - b).abs() <= 1e-6);
+                let check = strict_vertex_minimum(p, &sol);
+                if !(near && (sol.objective - f).abs() <= 1e-6 * f.abs().max(1.0) && check.is_ok()) {
+                    failures.push(format!("{line}\n  recorded exception no longer holds ({why}): {check:?}"));
+                }
+            }
+            Some((Evidence::NoKktPoint(check), why)) => {
+                if let Err(e) = check(p, &sol) {
+                    failures.push(format!("{line}\n  recorded exception no longer holds ({why}): {e}"));
+                }
+            }
+        }
+    }
+    println!("{solved} of {} problems reach f*", problems.len());
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+#[test]
+fn infeasible_problems_end_infeasible() {
+    let problems = semiactive_hs_suite::infeasible();
+    assert!(!problems.is_empty(), "the suite has no infeasible problems");
+    let mut failures = Vec::new();
+    for p in &problems {
+        let sol = solve(p);
+        println!("{}", summary(p, &sol));
+        if sol.status != SqpStatus::Infeasible {
+            failures.push(summary(p, &sol));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn hard_linearisation_problems_are_solved() {
+    let problems = semiactive_hs_suite::hard_linearisation();
+    assert!(!problems.is_empty(), "the suite has no hard-linearisation problems");
+    let mut failures = Vec::new();
+    for p in &problems {
+        let sol = solve(p);
+        println!("{}", summary(p, &sol));
+        let ok = sol.status == SqpStatus::Converged
+            && relative_error(p, &sol) <= 1e-6
+            && sol.constraint_violation <= 1e-6;
+        if !ok {
+            failures.push(summary(p, &sol));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
