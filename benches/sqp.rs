@@ -10,7 +10,7 @@ mod hs_adapter;
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hs_adapter::{HsAdapter, disc4};
+use hs_adapter::{HsAdapter, disc4, hs71};
 use semiactive::optimizer::sqp::{DVector, SqpSettings, SqpSolver, SqpStatus};
 use semiactive_hs_suite::HsProblem;
 
@@ -32,7 +32,7 @@ fn bench_problem(c: &mut Criterion, name: &str, p: &HsProblem) {
 }
 
 fn benches(c: &mut Criterion) {
-    bench_problem(c, "hs71", &semiactive_hs_suite::by_number(71).unwrap());
+    bench_problem(c, "hs71", &hs71());
     bench_problem(c, "2var_4ineq", &disc4());
 }
 

@@ -21,7 +21,13 @@
 //! if it is the QP's solution: the system is well-conditioned (no pivot below `1e-13` of the
 //! largest), the multipliers of the nonnegative rows are `>= -tol`, and every inactive row holds
 //! (`A_i v <= b_i + tol (1 + |b_i|)`), with `tol = 1e-9` on the scaled data: for a convex QP these
-//! KKT conditions are sufficient. The same idea is OSQP's "solution polishing" (Stellato et al.,
+//! KKT conditions are sufficient.
+//!
+//! The active set of the last accepted solve is remembered: the next QP of the same form (the
+//! next SQP iteration, a second-order correction) is first solved on it directly
+//! ([`Polisher::solve_warm`]), with the same checks, and goes to the interior-point solver only
+//! if they fail. Near an SQP solution the active set no longer changes, so most QPs then cost one
+//! small dense factorisation. The same idea is OSQP's "solution polishing" (Stellato et al.,
 //! "OSQP: an operator splitting solver for quadratic programs", Math. Prog. Comp. 12, 2020).
 
 /// Scratch space for polishing, sized for `num_vars` variables once.
@@ -34,6 +40,8 @@ pub(crate) struct Polisher {
     active: Vec<usize>,
     position: Vec<usize>,
     row_value: Vec<f64>,
+    /// Whether `active` holds the active set of the last accepted solve.
+    warm: bool,
 }
 
 /// The QP data in Clarabel's CSC form (`P` upper triangle), scaled.
@@ -71,7 +79,25 @@ impl Polisher {
             active: Vec::with_capacity(num_vars),
             position: vec![NONE; num_rows],
             row_value: vec![0.0; num_rows],
+            warm: false,
         }
+    }
+
+    /// Forgets the remembered active set.
+    pub(crate) fn forget(&mut self) {
+        self.warm = false;
+    }
+
+    /// Solves the QP on the active set of the last accepted solve, without any interior-point
+    /// solution; returns whether a remembered set existed and its solution passed the checks.
+    pub(crate) fn solve_warm(
+        &mut self,
+        qp: &CscQp<'_>,
+        v: &mut [f64],
+        s: &mut [f64],
+        z: &mut [f64],
+    ) -> bool {
+        self.warm && self.solve_on_active_set(qp, v, s, z)
     }
 
     /// Polishes `(v, s, z)` in place; returns whether the polished solution was accepted.
@@ -85,6 +111,7 @@ impl Polisher {
     ) -> bool {
         let nv = qp.num_vars;
         debug_assert_eq!(nv, self.num_vars);
+        self.warm = false;
         // Active set.
         self.active.clear();
         for row in 0..qp.num_rows {
@@ -105,6 +132,19 @@ impl Polisher {
                 self.active.push(row);
             }
         }
+        self.solve_on_active_set(qp, v, s, z)
+    }
+
+    /// Solves the KKT system on `self.active` and verifies the result (see the module docs).
+    fn solve_on_active_set(
+        &mut self,
+        qp: &CscQp<'_>,
+        v: &mut [f64],
+        s: &mut [f64],
+        z: &mut [f64],
+    ) -> bool {
+        let nv = qp.num_vars;
+        self.warm = false;
         let na = self.active.len();
         let size = nv + na;
         let m = &mut self.matrix[..size * size];
@@ -174,6 +214,7 @@ impl Polisher {
                 s[row] = 0.0;
             }
         }
+        self.warm = true;
         true
     }
 }

@@ -285,6 +285,8 @@ pub(crate) struct QpSettings {
     pub(crate) max_iterations: u32,
     pub(crate) tolerance: f64,
     pub(crate) active_set_tol: f64,
+    /// Try the remembered active set before Clarabel.
+    pub(crate) warm_start: bool,
 }
 
 /// One QP form for one problem shape: pattern, value buffers, the persistent Clarabel solver.
@@ -310,6 +312,10 @@ pub(crate) struct QpSubproblem {
     polisher: Polisher,
     /// Number of solves whose interior-point solution was replaced by the polished one.
     pub(crate) polished: usize,
+    /// Number of solves done on the remembered active set, without Clarabel.
+    pub(crate) warm_solves: usize,
+    /// Number of Clarabel solves (including fallback retries).
+    pub(crate) clarabel_solves: usize,
     /// Number of QP solves run (including retries).
     pub(crate) solves: usize,
 }
@@ -342,6 +348,8 @@ impl QpSubproblem {
             cholesky: if m == 0 { DMatrix::zeros(nv, nv) } else { DMatrix::zeros(0, 0) },
             polisher: Polisher::new(nv, m),
             polished: 0,
+            warm_solves: 0,
+            clarabel_solves: 0,
             solves: 0,
             layout,
             settings,
@@ -507,6 +515,7 @@ impl QpSubproblem {
         };
         solver.solve();
         self.solves += 1;
+        self.clarabel_solves += 1;
         let sol = &solver.solution;
         self.v.copy_from_slice(&sol.x);
         self.s.copy_from_slice(&sol.s);
@@ -520,6 +529,7 @@ impl QpSubproblem {
         };
         solver.solve();
         self.solves += 1;
+        self.clarabel_solves += 1;
         let sol = &solver.solution;
         self.v.copy_from_slice(&sol.x);
         self.s.copy_from_slice(&sol.s);
@@ -586,17 +596,14 @@ impl QpSubproblem {
         if self.layout.num_rows == 0 {
             return self.solve_unconstrained(input, step);
         }
+        if self.settings.warm_start && self.solve_warm() {
+            self.warm_solves += 1;
+            self.solves += 1;
+            self.extract(input, step);
+            return QpOutcome::Solved;
+        }
         let status = self.run_primary();
         let mut outcome = self.classify(status);
-        if std::env::var("SQP_DEBUG").is_ok() {
-            eprintln!(
-                "    qp {:?} {:?} -> {:?} it {}",
-                self.layout.form,
-                status,
-                outcome,
-                self.solver.as_ref().map(|s| s.solution.iterations).unwrap_or(0)
-            );
-        }
         let infeasible_elastic =
             outcome == QpOutcome::Infeasible && self.layout.form == QpForm::Elastic;
         if outcome == QpOutcome::Failed || infeasible_elastic {
@@ -615,6 +622,29 @@ impl QpSubproblem {
             self.extract(input, step);
         }
         outcome
+    }
+
+    /// Forgets the remembered active set (at the start of a solve, for reproducibility).
+    pub(crate) fn forget_active_set(&mut self) {
+        self.polisher.forget();
+    }
+
+    fn solve_warm(&mut self) -> bool {
+        let l = &self.layout;
+        let qp = CscQp {
+            num_vars: l.num_vars,
+            num_rows: l.num_rows,
+            num_zero_rows: l.num_zero_rows,
+            p_colptr: &l.p_colptr,
+            p_rowval: &l.p_rowval,
+            p_nz: &self.p_nz,
+            a_colptr: &l.a_colptr,
+            a_rowval: &l.a_rowval,
+            a_nz: &self.a_nz,
+            q: &self.q,
+            b: &self.b,
+        };
+        self.polisher.solve_warm(&qp, &mut self.v, &mut self.s, &mut self.z)
     }
 
     fn polish(&mut self, resolve_ambiguous: bool) {
@@ -772,8 +802,12 @@ mod tests {
         }
     }
 
-    const SETTINGS: QpSettings =
-        QpSettings { max_iterations: 100, tolerance: 1e-10, active_set_tol: 1e-7 };
+    const SETTINGS: QpSettings = QpSettings {
+        max_iterations: 100,
+        tolerance: 1e-10,
+        active_set_tol: 1e-7,
+        warm_start: false,
+    };
 
     /// min (d0 - 1)^2 + (d1 - 2)^2 (as 1/2 d^T 2I d - 2 d0 - 4 d1) s.t. g = 1 - d0 - d1 >= 0,
     /// h = d0 - 0.25 = 0, d1 <= 10: solution d = (0.25, 0.75), lambda = 2.5, and the

@@ -23,7 +23,7 @@ pub struct SqpSettings {
     pub max_function_evaluations: usize,
     /// Absolute stationarity tolerance on `||grad_x L||_inf`. Default `1e-8`.
     pub stationarity_tol_abs: f64,
-    /// Relative stationarity tolerance (times `S_d`, see above). Default `1e-8`.
+    /// Relative stationarity tolerance (times `S_d`, see above). Default `1e-6`.
     pub stationarity_tol_rel: f64,
     /// Absolute tolerance on the largest constraint violation. Default `1e-8`.
     pub feasibility_tol: f64,
@@ -73,6 +73,10 @@ pub struct SqpSettings {
     pub qp_max_iterations: u32,
     /// Gap and feasibility tolerance of the Clarabel QP solves. Default `1e-10`.
     pub qp_tol: f64,
+    /// Solve each QP first on the active set of the previous QP of the same form (one dense
+    /// KKT solve, accepted only if it satisfies the QP's optimality conditions), and call Clarabel
+    /// only when that fails. `false` sends every QP to Clarabel. Default `true`.
+    pub qp_warm_start: bool,
     /// Ask the problem for derivatives together with the values at every trial point (one
     /// `evaluate` call per point, for problems that compute both in one go); otherwise
     /// derivatives are asked for only at accepted points. Default `false`.
@@ -85,7 +89,7 @@ impl Default for SqpSettings {
             max_iterations: 200,
             max_function_evaluations: 10_000,
             stationarity_tol_abs: 1e-8,
-            stationarity_tol_rel: 1e-8,
+            stationarity_tol_rel: 1e-6,
             feasibility_tol: 1e-8,
             complementarity_tol_abs: 1e-8,
             complementarity_tol_rel: 1e-8,
@@ -104,6 +108,7 @@ impl Default for SqpSettings {
             active_set_tol: 1e-7,
             qp_max_iterations: 100,
             qp_tol: 1e-10,
+            qp_warm_start: true,
             derivatives_with_values: false,
         }
     }

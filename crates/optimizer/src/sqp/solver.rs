@@ -197,6 +197,7 @@ fn qp_settings(settings: &SqpSettings) -> QpSettings {
         max_iterations: settings.qp_max_iterations,
         tolerance: settings.qp_tol,
         active_set_tol: settings.active_set_tol,
+        warm_start: settings.qp_warm_start,
     }
 }
 
@@ -357,6 +358,8 @@ impl<P: NonlinearProgram> Run<'_, P> {
         }
         ws.x_trial.copy_from(&ws.point.x);
         ws.point.bfgs.restart();
+        ws.qp.plain.forget_active_set();
+        ws.qp.elastic.forget_active_set();
         ws.multipliers.inequalities.fill(0.0);
         ws.multipliers.equalities.fill(0.0);
         ws.multipliers.lower_bounds.fill(0.0);
