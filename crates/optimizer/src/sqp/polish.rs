@@ -167,8 +167,8 @@ impl Polisher {
             }
         }
         let rhs = &mut self.rhs[..size];
-        for j in 0..nv {
-            rhs[j] = -qp.q[j];
+        for (r, q) in rhs.iter_mut().zip(qp.q) {
+            *r = -q;
         }
         for (pos, &row) in self.active.iter().enumerate() {
             rhs[nv + pos] = qp.b[row];
@@ -185,13 +185,13 @@ impl Polisher {
         // Primal feasibility of every row: A v <= b (nonnegative), = b (zero).
         let values = &mut self.row_value[..qp.num_rows];
         values.fill(0.0);
-        for col in 0..nv {
+        for (col, &v_col) in rhs[..nv].iter().enumerate() {
             for k in qp.a_colptr[col]..qp.a_colptr[col + 1] {
-                values[qp.a_rowval[k]] += qp.a_nz[k] * rhs[col];
+                values[qp.a_rowval[k]] += qp.a_nz[k] * v_col;
             }
         }
-        for row in 0..qp.num_rows {
-            let slack = qp.b[row] - values[row];
+        for (row, &value) in values.iter().enumerate() {
+            let slack = qp.b[row] - value;
             let tol = TOL * (1.0 + qp.b[row].abs());
             let bad = if row < qp.num_zero_rows || self.position[row] != NONE {
                 slack.abs() > tol
