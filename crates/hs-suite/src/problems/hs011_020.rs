@@ -46,9 +46,9 @@ fn hs11() -> HsProblem {
         constraints: c,
         constraint_jacobian: j,
         notes: "x0 infeasible. x* = (t, t^2) with t the real root of 2t^3 + t - 5 = 0 \
-                (t = 1.2347728...); the published closed form needs a cube root, \
-                a = (7.5 sqrt 6 + sqrt 338.5)^(1/3), x1* = (a - 1/a)/sqrt 6 (a copy without \
-                the cube root gives x1 = 15, which is wrong). f(x*) = -8.49846422315 agrees \
+                (t = 1.2347728...). The closed form x1* = (a - 1/a)/sqrt 6 holds with \
+                a = (7.5 sqrt 6 + sqrt 338.5)^(1/3); the copy in TOMLAB's transcription, without \
+                the cube root, gives x1 = 15 and is wrong. f(x*) = -8.49846422315 agrees \
                 with the published f*.",
         ..base(11, "HS11", 2)
     }
@@ -208,7 +208,9 @@ fn hs16() -> HsProblem {
         gradient: rosenbrock_gradient,
         constraints: c,
         constraint_jacobian: j,
-        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published.",
+        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published. Another local \
+                minimum is x = (-0.5, sqrt(1/2)), f = 23.1447 (where scipy's SLSQP stops from \
+                x0).",
         ..base(16, "HS16", 2)
     }
 }
@@ -345,7 +347,9 @@ fn hs20() -> HsProblem {
         gradient: rosenbrock_gradient,
         constraints: c,
         constraint_jacobian: j,
-        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published.",
+        notes: "x0 violates the bound x1 >= -0.5. f*, x* exact as published. Another local \
+                minimum is x = (-0.5, sqrt(3)/2), f = 40.1987 (where scipy's SLSQP stops from \
+                x0).",
         ..base(20, "HS20", 2)
     }
 }

@@ -157,7 +157,8 @@ fn hs33() -> HsProblem {
         gradient: g,
         constraints: c,
         constraint_jacobian: j,
-        notes: "x0 feasible. f*, x* exact as published.",
+        notes: "x0 feasible. f*, x* exact as published. x = (0, 0, 2), f = -4, is another local \
+                minimum (where scipy's SLSQP stops from x0).",
         ..base(33, "HS33", 3)
     }
 }
@@ -412,7 +413,9 @@ fn hs42() -> HsProblem {
 /// `5 - 2 x1^2 - x2^2 - x3^2 - 2 x1 + x2 + x4 >= 0`; `x0 = 0`, `x* = (0, 1, 2, -1)`, `f* = -44`.
 fn hs43() -> HsProblem {
     fn f(x: &[f64]) -> f64 {
-        x[0] * x[0] + x[1] * x[1] + 2.0 * x[2] * x[2] + x[3] * x[3] - 5.0 * x[0] - 5.0 * x[1]
+        x[0] * x[0] + x[1] * x[1] + 2.0 * x[2] * x[2] + x[3] * x[3]
+            - 5.0 * x[0]
+            - 5.0 * x[1]
             - 21.0 * x[2]
             + 7.0 * x[3]
     }
