@@ -201,6 +201,13 @@ fn qp_settings(settings: &SqpSettings) -> QpSettings {
     }
 }
 
+/// An elastic step below this, relative to `max(1, ||x||_inf)`, counts as no step.
+const NEGLIGIBLE_STEP: f64 = 1e-9;
+/// Relative size `delta_j = PROBE_STEP max(1, |x_j|)` of the coordinate probes of the violation.
+const PROBE_STEP: f64 = 1e-2;
+/// At most this many probes per solve escape from stationary points of the violation.
+const MAX_PROBES: usize = 3;
+
 /// Everything a solve works on, allocated once per problem shape.
 struct Workspace {
     n: usize,
@@ -372,6 +379,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
             return Ok(SqpStatus::NumericalError);
         }
         self.update_kkt();
+        let mut probes = 0;
 
         loop {
             let outcome = self.compute_step();
@@ -385,6 +393,10 @@ impl<P: NonlinearProgram> Run<'_, P> {
                     consistent,
                 } => (kind, form, elastic_penalty, merit, linearised_violation, consistent),
                 StepOutcome::Infeasible => {
+                    if probes < MAX_PROBES && self.budget_left() && self.probe_violation()? {
+                        probes += 1;
+                        continue;
+                    }
                     self.update_kkt();
                     return Ok(SqpStatus::Infeasible);
                 }
@@ -412,22 +424,28 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 return Ok(SqpStatus::MaxFunctionEvaluations);
             }
 
-            let (alpha, corrected) =
-                match self.line_search(merit, lin_violation, kind, form, elastic_penalty)? {
-                    SearchOutcome::Accepted { alpha, corrected } => (alpha, corrected),
-                    SearchOutcome::Budget => {
-                        self.update_kkt();
-                        return Ok(SqpStatus::MaxFunctionEvaluations);
+            let (alpha, corrected) = match self.line_search(
+                merit,
+                lin_violation,
+                kind,
+                form,
+                elastic_penalty,
+                consistent,
+            )? {
+                SearchOutcome::Accepted { alpha, corrected } => (alpha, corrected),
+                SearchOutcome::Budget => {
+                    self.update_kkt();
+                    return Ok(SqpStatus::MaxFunctionEvaluations);
+                }
+                SearchOutcome::Failed => {
+                    if !self.ws.point.bfgs.is_fresh() {
+                        self.ws.point.bfgs.reset();
+                        continue;
                     }
-                    SearchOutcome::Failed => {
-                        if !self.ws.point.bfgs.is_fresh() {
-                            self.ws.point.bfgs.reset();
-                            continue;
-                        }
-                        self.update_kkt();
-                        return Ok(SqpStatus::LineSearchFailure);
-                    }
-                };
+                    self.update_kkt();
+                    return Ok(SqpStatus::LineSearchFailure);
+                }
+            };
 
             if !self.settings.derivatives_with_values {
                 self.evaluate_trial(EvaluationRequest::Derivatives)?;
@@ -463,6 +481,60 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 return Ok(SqpStatus::Converged);
             }
         }
+    }
+
+    /// At a first-order stationary point of the violation `theta`, before declaring local
+    /// infeasibility: evaluates `theta` at the coordinate probes `x +- delta_j e_j` (within the
+    /// bounds), and moves to the best one if it reduces `theta` by more than
+    /// `infeasibility_tol max(1, theta)` (a saddle of the violation that first derivatives cannot
+    /// see; e.g. a point of symmetry). The Hessian approximation is reset. Returns whether it
+    /// moved.
+    fn probe_violation(&mut self) -> Result<bool, SolveError<P::Error>> {
+        let settings = self.settings;
+        let theta0 = l1_violation(&self.ws.point.current);
+        let mut best = (theta0 - settings.infeasibility_tol * theta0.max(1.0), usize::MAX, 0.0);
+        let n = self.ws.n;
+        for j in 0..n {
+            for sign in [1.0, -1.0] {
+                if !self.budget_left() {
+                    continue;
+                }
+                let ws = &mut *self.ws;
+                let xj = ws.point.x[j];
+                let delta = sign * PROBE_STEP * xj.abs().max(1.0);
+                let probe = (xj + delta).clamp(ws.point.lower[j], ws.point.upper[j]);
+                if probe == xj {
+                    continue;
+                }
+                ws.x_trial.copy_from(&ws.point.x);
+                ws.x_trial[j] = probe;
+                self.evaluate_trial(EvaluationRequest::Values)?;
+                if self.ws.trial.values_are_finite() {
+                    let theta = l1_violation(&self.ws.trial);
+                    if theta < best.0 {
+                        best = (theta, j, probe);
+                    }
+                }
+            }
+        }
+        let (_, j, probe) = best;
+        if j == usize::MAX {
+            return Ok(false);
+        }
+        let ws = &mut *self.ws;
+        ws.x_trial.copy_from(&ws.point.x);
+        ws.x_trial[j] = probe;
+        self.evaluate_trial(EvaluationRequest::ValuesAndDerivatives)?;
+        let ws = &mut *self.ws;
+        if !ws.trial.values_are_finite() || !ws.trial.derivatives_are_finite() {
+            return Ok(false);
+        }
+        std::mem::swap(&mut ws.point.x, &mut ws.x_trial);
+        std::mem::swap(&mut ws.point.current, &mut ws.trial);
+        ws.point.bfgs.reset();
+        ws.qp.plain.forget_active_set();
+        ws.qp.elastic.forget_active_set();
+        Ok(true)
     }
 
     fn update_kkt(&mut self) {
@@ -590,7 +662,14 @@ impl<P: NonlinearProgram> Run<'_, P> {
                     }
                     let m = linearised_violation(&ws.point.current, &ws.qp.feasibility_step.d);
                     if theta - m <= settings.infeasibility_tol * theta.max(1.0) {
-                        if max_violation(&ws.point.current) > settings.feasibility_tol {
+                        // x is a first-order stationary point of the violation. If it is not
+                        // feasible and the elastic step is negligible too (x is stationary for
+                        // f + rho theta as well), it is a candidate for local infeasibility;
+                        // otherwise the elastic step (driven by the objective) is taken.
+                        let x_scale = ws.point.x.amax().max(1.0);
+                        let negligible = ws.qp.step.d.amax() <= NEGLIGIBLE_STEP * x_scale;
+                        if max_violation(&ws.point.current) > settings.feasibility_tol && negligible
+                        {
                             return StepOutcome::Infeasible;
                         }
                         self.merit.penalty = self.merit.penalty.max(rho);
@@ -649,9 +728,9 @@ impl<P: NonlinearProgram> Run<'_, P> {
         &mut self,
         merit: L1Merit,
         lin_violation: f64,
-        kind: StepKind,
         form: QpForm,
         elastic_penalty: f64,
+        consistent: bool,
     ) -> Result<SearchOutcome, SolveError<P::Error>> {
         let settings = self.settings;
         let search = Backtracking {
@@ -685,7 +764,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
             if alpha == 1.0
                 && finite
                 && settings.second_order_correction
-                && kind != StepKind::Restoration
+                && consistent
                 && self.constrained()
                 && l1_violation(&self.ws.trial) > theta0
                 && self.budget_left()
