@@ -424,28 +424,22 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 return Ok(SqpStatus::MaxFunctionEvaluations);
             }
 
-            let (alpha, corrected) = match self.line_search(
-                merit,
-                lin_violation,
-                kind,
-                form,
-                elastic_penalty,
-                consistent,
-            )? {
-                SearchOutcome::Accepted { alpha, corrected } => (alpha, corrected),
-                SearchOutcome::Budget => {
-                    self.update_kkt();
-                    return Ok(SqpStatus::MaxFunctionEvaluations);
-                }
-                SearchOutcome::Failed => {
-                    if !self.ws.point.bfgs.is_fresh() {
-                        self.ws.point.bfgs.reset();
-                        continue;
+            let (alpha, corrected) =
+                match self.line_search(merit, lin_violation, form, elastic_penalty, consistent)? {
+                    SearchOutcome::Accepted { alpha, corrected } => (alpha, corrected),
+                    SearchOutcome::Budget => {
+                        self.update_kkt();
+                        return Ok(SqpStatus::MaxFunctionEvaluations);
                     }
-                    self.update_kkt();
-                    return Ok(SqpStatus::LineSearchFailure);
-                }
-            };
+                    SearchOutcome::Failed => {
+                        if !self.ws.point.bfgs.is_fresh() {
+                            self.ws.point.bfgs.reset();
+                            continue;
+                        }
+                        self.update_kkt();
+                        return Ok(SqpStatus::LineSearchFailure);
+                    }
+                };
 
             if !self.settings.derivatives_with_values {
                 self.evaluate_trial(EvaluationRequest::Derivatives)?;
