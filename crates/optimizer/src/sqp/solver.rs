@@ -39,7 +39,7 @@ use super::error::{SettingsError, SolveError};
 use super::iteration::{IterationLog, StepKind};
 use super::kkt::{KktResiduals, kkt_residuals, max_violation};
 use super::line_search::Backtracking;
-use super::merit::{L1Merit, l1_violation, linearised_violation};
+use super::merit::{L1Merit, MeritKind, l1_violation, linearised_violation};
 use super::problem::{Evaluation, EvaluationRequest, NonlinearProgram};
 use super::qp::{QpForm, QpInput, QpSettings, QpStep, QpSubproblem};
 use super::settings::SqpSettings;
@@ -181,7 +181,7 @@ impl SqpSolver {
             function_evaluations: 0,
             gradient_evaluations: 0,
             iterations: 0,
-            merit: L1Merit { penalty: 0.0, objective_weight: 1.0 },
+            merit: L1Merit::new(mi, me),
             kkt: KktResiduals::default(),
         };
         let qp_solves_before = run.ws.qp.plain.solves + run.ws.qp.elastic.solves;
@@ -289,10 +289,13 @@ enum StepOutcome {
         kind: StepKind,
         form: QpForm,
         elastic_penalty: f64,
-        merit: L1Merit,
-        linearised_violation: f64,
+        merit: MeritKind,
         /// The linearisation was consistent, so the multipliers are KKT estimates.
         consistent: bool,
+        /// The current point is an infeasible first-order stationary point of the violation
+        /// (the step is driven by the objective alone); if it fails, the point is a candidate
+        /// for local infeasibility.
+        stationary_violation: bool,
     },
     /// The current point is a stationary point of the violation.
     Infeasible,
@@ -365,6 +368,8 @@ impl<P: NonlinearProgram> Run<'_, P> {
         }
         ws.x_trial.copy_from(&ws.point.x);
         ws.point.bfgs.restart();
+        self.merit.reset();
+        let ws = &mut *self.ws;
         ws.qp.plain.forget_active_set();
         ws.qp.elastic.forget_active_set();
         ws.multipliers.inequalities.fill(0.0);
@@ -383,32 +388,33 @@ impl<P: NonlinearProgram> Run<'_, P> {
 
         loop {
             let outcome = self.compute_step();
-            let (kind, form, elastic_penalty, merit, lin_violation, consistent) = match outcome {
-                StepOutcome::Step {
-                    kind,
-                    form,
-                    elastic_penalty,
-                    merit,
-                    linearised_violation,
-                    consistent,
-                } => (kind, form, elastic_penalty, merit, linearised_violation, consistent),
-                StepOutcome::Infeasible => {
-                    if probes < MAX_PROBES && self.budget_left() && self.probe_violation()? {
-                        probes += 1;
-                        continue;
+            let (kind, form, elastic_penalty, merit, consistent, stationary_violation) =
+                match outcome {
+                    StepOutcome::Step {
+                        kind,
+                        form,
+                        elastic_penalty,
+                        merit,
+                        consistent,
+                        stationary_violation,
+                    } => (kind, form, elastic_penalty, merit, consistent, stationary_violation),
+                    StepOutcome::Infeasible => {
+                        if probes < MAX_PROBES && self.budget_left() && self.probe_violation()? {
+                            probes += 1;
+                            continue;
+                        }
+                        self.update_kkt();
+                        return Ok(SqpStatus::Infeasible);
                     }
-                    self.update_kkt();
-                    return Ok(SqpStatus::Infeasible);
-                }
-                StepOutcome::QpFailure => {
-                    if !self.ws.point.bfgs.is_fresh() {
-                        self.ws.point.bfgs.reset();
-                        continue;
+                    StepOutcome::QpFailure => {
+                        if !self.ws.point.bfgs.is_fresh() {
+                            self.ws.point.bfgs.reset();
+                            continue;
+                        }
+                        self.update_kkt();
+                        return Ok(SqpStatus::QpFailure);
                     }
-                    self.update_kkt();
-                    return Ok(SqpStatus::QpFailure);
-                }
-            };
+                };
             if consistent {
                 self.ws.multipliers.copy_from(&self.ws.qp.step.multipliers);
                 self.update_kkt();
@@ -425,11 +431,20 @@ impl<P: NonlinearProgram> Run<'_, P> {
             }
 
             let (alpha, corrected) =
-                match self.line_search(merit, lin_violation, form, elastic_penalty, consistent)? {
+                match self.line_search(merit, form, elastic_penalty, consistent)? {
                     SearchOutcome::Accepted { alpha, corrected } => (alpha, corrected),
                     SearchOutcome::Budget => {
                         self.update_kkt();
                         return Ok(SqpStatus::MaxFunctionEvaluations);
+                    }
+                    SearchOutcome::Failed if stationary_violation => {
+                        // No progress from an infeasible stationary point of the violation.
+                        if probes < MAX_PROBES && self.budget_left() && self.probe_violation()? {
+                            probes += 1;
+                            continue;
+                        }
+                        self.update_kkt();
+                        return Ok(SqpStatus::Infeasible);
                     }
                     SearchOutcome::Failed => {
                         if !self.ws.point.bfgs.is_fresh() {
@@ -462,7 +477,10 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 kkt: self.kkt,
                 step_length: alpha,
                 step_norm: ws.qp.step.d.amax(),
-                penalty: merit.penalty,
+                penalty: match merit {
+                    MeritKind::Penalty => self.merit.max_weight(),
+                    MeritKind::Restoration => 1.0,
+                },
                 kind,
                 second_order_correction: corrected,
                 function_evaluations: self.function_evaluations,
@@ -594,18 +612,14 @@ impl<P: NonlinearProgram> Run<'_, P> {
         let limit = settings.elastic_multiplier_limit * ws.point.current.gradient.amax().max(1.0);
         let bounded = ws.qp.step.multipliers.constraint_norm_inf() <= limit;
         if outcome.is_usable() && bounded {
-            let lin = linearised_violation(&ws.point.current, &ws.qp.step.d);
-            self.merit.update_for_multipliers(
-                ws.qp.step.multipliers.constraint_norm_inf(),
-                settings.penalty_margin,
-            );
+            self.merit.update_for_multipliers(&ws.qp.step.multipliers, settings.penalty_margin);
             return StepOutcome::Step {
                 kind: StepKind::Normal,
                 form: QpForm::Plain,
                 elastic_penalty: 0.0,
-                merit: self.merit,
-                linearised_violation: lin,
+                merit: MeritKind::Penalty,
                 consistent: true,
+                stationary_violation: false,
             };
         }
         if !self.constrained() {
@@ -623,9 +637,17 @@ impl<P: NonlinearProgram> Run<'_, P> {
         let gradient_scale = ws.point.current.gradient.amax().max(1.0);
         let mut rho = self
             .merit
-            .penalty
+            .max_weight()
             .max(settings.elastic_penalty_initial * gradient_scale)
             .min(settings.elastic_penalty_max);
+        let elastic = |rho: f64, consistent: bool, stationary_violation: bool| StepOutcome::Step {
+            kind: StepKind::Elastic,
+            form: QpForm::Elastic,
+            elastic_penalty: rho,
+            merit: MeritKind::Penalty,
+            consistent,
+            stationary_violation,
+        };
         let mut best_feasibility: Option<f64> = None;
         while rho <= settings.elastic_penalty_max {
             let input = Self::qp_input(&ws.point, 1.0, rho, false);
@@ -634,18 +656,8 @@ impl<P: NonlinearProgram> Run<'_, P> {
             }
             let lin = linearised_violation(&ws.point.current, &ws.qp.step.d);
             if lin <= lin_tol {
-                self.merit.update_for_multipliers(
-                    ws.qp.step.multipliers.constraint_norm_inf(),
-                    settings.penalty_margin,
-                );
-                return StepOutcome::Step {
-                    kind: StepKind::Elastic,
-                    form: QpForm::Elastic,
-                    elastic_penalty: rho,
-                    merit: self.merit,
-                    linearised_violation: lin,
-                    consistent: true,
-                };
+                self.merit.update_for_multipliers(&ws.qp.step.multipliers, settings.penalty_margin);
+                return elastic(rho, true, false);
             }
             let m_inf = match best_feasibility {
                 Some(m) => m,
@@ -662,50 +674,37 @@ impl<P: NonlinearProgram> Run<'_, P> {
                         // otherwise the elastic step (driven by the objective) is taken.
                         let x_scale = ws.point.x.amax().max(1.0);
                         let negligible = ws.qp.step.d.amax() <= NEGLIGIBLE_STEP * x_scale;
-                        if max_violation(&ws.point.current) > settings.feasibility_tol && negligible
-                        {
+                        let infeasible =
+                            max_violation(&ws.point.current) > settings.feasibility_tol;
+                        if infeasible && negligible {
                             return StepOutcome::Infeasible;
                         }
-                        self.merit.penalty = self.merit.penalty.max(rho);
-                        return StepOutcome::Step {
-                            kind: StepKind::Elastic,
-                            form: QpForm::Elastic,
-                            elastic_penalty: rho,
-                            merit: self.merit,
-                            linearised_violation: lin,
-                            consistent: false,
-                        };
+                        self.merit.raise_to(rho);
+                        return elastic(rho, false, infeasible);
                     }
                     best_feasibility = Some(m);
                     m
                 }
             };
             if m_inf > lin_tol && theta - lin >= 0.1 * (theta - m_inf) {
-                self.merit.penalty = self.merit.penalty.max(rho);
-                return StepOutcome::Step {
-                    kind: StepKind::Elastic,
-                    form: QpForm::Elastic,
-                    elastic_penalty: rho,
-                    merit: self.merit,
-                    linearised_violation: lin,
-                    consistent: false,
-                };
+                self.merit.raise_to(rho);
+                return elastic(rho, false, false);
             }
             rho *= 10.0;
         }
         // Restoration: the feasibility step, with the violation alone as merit.
-        let Some(m_inf) = best_feasibility else {
+        if best_feasibility.is_none() {
             return StepOutcome::QpFailure;
-        };
+        }
         ws.qp.step.d.copy_from(&ws.qp.feasibility_step.d);
         ws.qp.step.multipliers.copy_from(&ws.qp.feasibility_step.multipliers);
         StepOutcome::Step {
             kind: StepKind::Restoration,
             form: QpForm::Elastic,
             elastic_penalty: 1.0,
-            merit: L1Merit { penalty: 1.0, objective_weight: 0.0 },
-            linearised_violation: m_inf,
+            merit: MeritKind::Restoration,
             consistent: false,
+            stationary_violation: false,
         }
     }
 
@@ -720,8 +719,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
 
     fn line_search(
         &mut self,
-        merit: L1Merit,
-        lin_violation: f64,
+        merit: MeritKind,
         form: QpForm,
         elastic_penalty: f64,
         consistent: bool,
@@ -733,10 +731,9 @@ impl<P: NonlinearProgram> Run<'_, P> {
             shrink_max: settings.backtrack_max,
             min_step: settings.min_step_length,
         };
-        let phi0 = merit.value(&self.ws.point.current);
+        let phi0 = self.merit.value(merit, &self.ws.point.current);
         let theta0 = l1_violation(&self.ws.point.current);
-        let gd = self.ws.point.current.gradient.dot(&self.ws.qp.step.d);
-        let slope = merit.directional_derivative(gd, theta0, lin_violation);
+        let slope = self.merit.slope(merit, &self.ws.point.current, &self.ws.qp.step.d);
         if slope.is_nan() || slope >= 0.0 || self.ws.qp.step.d.amax() == 0.0 {
             return Ok(SearchOutcome::Failed);
         }
@@ -749,7 +746,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
             Self::set_trial(self.ws, alpha, false);
             self.evaluate_trial(request)?;
             let finite = self.ws.trial.values_are_finite();
-            let phi = finite.then(|| merit.value(&self.ws.trial));
+            let phi = finite.then(|| self.merit.value(merit, &self.ws.trial));
             if let Some(phi) = phi
                 && search.accepts(phi0, slope, alpha, phi)
             {
@@ -767,7 +764,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 Self::set_trial(self.ws, 1.0, true);
                 self.evaluate_trial(request)?;
                 if self.ws.trial.values_are_finite()
-                    && search.accepts(phi0, slope, 1.0, merit.value(&self.ws.trial))
+                    && search.accepts(phi0, slope, 1.0, self.merit.value(merit, &self.ws.trial))
                 {
                     return Ok(SearchOutcome::Accepted { alpha: 1.0, corrected: true });
                 }
@@ -819,7 +816,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
             function_evaluations: self.function_evaluations,
             gradient_evaluations: self.gradient_evaluations,
             qp_solves: ws.qp.plain.solves + ws.qp.elastic.solves,
-            penalty: self.merit.penalty,
+            penalty: self.merit.max_weight(),
         }
     }
 }
