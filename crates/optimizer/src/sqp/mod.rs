@@ -59,6 +59,7 @@ mod iteration;
 mod kkt;
 mod line_search;
 mod merit;
+mod multipliers;
 mod polish;
 mod problem;
 mod qp;

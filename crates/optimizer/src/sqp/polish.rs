@@ -221,7 +221,7 @@ impl Polisher {
 
 /// Solves `M x = rhs` in place (`M` row-major `size x size`, overwritten by its LU factors,
 /// `rhs` by `x`). Returns `false` for a (numerically) singular matrix.
-fn lu_solve(m: &mut [f64], size: usize, pivots: &mut [usize], rhs: &mut [f64]) -> bool {
+pub(crate) fn lu_solve(m: &mut [f64], size: usize, pivots: &mut [usize], rhs: &mut [f64]) -> bool {
     let scale = m.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
     if !(scale > 0.0 && scale.is_finite()) {
         return false;

@@ -40,6 +40,7 @@ use super::iteration::{IterationLog, StepKind};
 use super::kkt::{KktResiduals, kkt_residuals, max_violation};
 use super::line_search::Backtracking;
 use super::merit::{L1Merit, MeritKind, l1_violation, linearised_violation};
+use super::multipliers::LeastSquaresMultipliers;
 use super::problem::{Evaluation, EvaluationRequest, NonlinearProgram};
 use super::qp::{QpForm, QpInput, QpSettings, QpStep, QpSubproblem};
 use super::settings::SqpSettings;
@@ -216,6 +217,8 @@ struct Workspace {
     trial: Evaluation,
     qp: QpState,
     multipliers: Multipliers,
+    estimate: Multipliers,
+    least_squares: LeastSquaresMultipliers,
     s: DVector<f64>,
     y: DVector<f64>,
     work: DVector<f64>,
@@ -275,6 +278,8 @@ impl Workspace {
                 correction_step: QpStep::zeros(n, mi, me),
             },
             multipliers: Multipliers::zeros(n, mi, me),
+            estimate: Multipliers::zeros(n, mi, me),
+            least_squares: LeastSquaresMultipliers::new(n, mi, me),
             s: DVector::zeros(n),
             y: DVector::zeros(n),
             work: DVector::zeros(n),
@@ -418,7 +423,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
             if consistent {
                 self.ws.multipliers.copy_from(&self.ws.qp.step.multipliers);
                 self.update_kkt();
-                if self.kkt.satisfied(self.settings) {
+                if self.kkt.satisfied(self.settings) || self.least_squares_certificate() {
                     return Ok(SqpStatus::Converged);
                 }
             }
@@ -547,6 +552,34 @@ impl<P: NonlinearProgram> Run<'_, P> {
         ws.qp.plain.forget_active_set();
         ws.qp.elastic.forget_active_set();
         Ok(true)
+    }
+
+    /// When the QP's multipliers do not certify a feasible point, tries the least-squares
+    /// multipliers on the same active set (`multipliers.rs`); on success they become the
+    /// solution's multipliers.
+    fn least_squares_certificate(&mut self) -> bool {
+        if self.kkt.feasibility > self.settings.feasibility_tol {
+            return false;
+        }
+        let ws = &mut *self.ws;
+        if !ws.least_squares.estimate(&ws.point.current, &ws.multipliers, &mut ws.estimate) {
+            return false;
+        }
+        let kkt = kkt_residuals(
+            &ws.point.current,
+            &ws.point.x,
+            &ws.point.lower,
+            &ws.point.upper,
+            &ws.estimate,
+            &mut ws.work,
+        );
+        if kkt.satisfied(self.settings) {
+            ws.multipliers.copy_from(&ws.estimate);
+            self.kkt = kkt;
+            true
+        } else {
+            false
+        }
     }
 
     fn update_kkt(&mut self) {
