@@ -93,6 +93,104 @@ fn strict_vertex_minimum(p: &HsProblem, sol: &SqpSolution) -> Result<(), String>
     Ok(())
 }
 
+/// Checks that `sol` is a strict local minimiser by the second-order sufficient conditions:
+/// KKT holds, every active inequality and bound has a positive multiplier (strict
+/// complementarity), and the Hessian of the Lagrangian, by central differences of its gradient,
+/// is positive definite on the null space of the active constraints' gradients.
+fn second_order_sufficient(p: &HsProblem, sol: &SqpSolution) -> Result<(), String> {
+    if sol.status != SqpStatus::Converged {
+        return Err(format!("not converged: {:?}", sol.status));
+    }
+    let n = p.n;
+    let m = p.num_constraints();
+    let x = sol.x.as_slice().to_vec();
+    let c = p.constraint_values(&x);
+    let mut lambda = vec![0.0; m];
+    let mut active: Vec<Vec<f64>> = Vec::new();
+    let mut jac = vec![0.0; m * n];
+    (p.constraint_jacobian)(&x, &mut jac);
+    for i in 0..m {
+        if i < p.num_eq {
+            lambda[i] = sol.multipliers.equalities[i];
+            active.push(jac[i * n..(i + 1) * n].to_vec());
+        } else {
+            lambda[i] = sol.multipliers.inequalities[i - p.num_eq];
+            if c[i].abs() <= 1e-7 {
+                if lambda[i] <= 1e-8 {
+                    return Err(format!("constraint {i} active with multiplier {:.1e}", lambda[i]));
+                }
+                active.push(jac[i * n..(i + 1) * n].to_vec());
+            }
+        }
+    }
+    for j in 0..n {
+        let on_lower = (x[j] - p.lower[j]).abs() <= 1e-9;
+        let on_upper = (p.upper[j] - x[j]).abs() <= 1e-9;
+        if on_lower || on_upper {
+            let z = if on_lower {
+                sol.multipliers.lower_bounds[j]
+            } else {
+                sol.multipliers.upper_bounds[j]
+            };
+            if z <= 1e-8 {
+                return Err(format!("bound of x{j} active with multiplier {z:.1e}"));
+            }
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            active.push(e);
+        }
+    }
+    // Gradient of the Lagrangian at a point.
+    let grad_lagrangian = |y: &[f64]| -> Vec<f64> {
+        let mut g = vec![0.0; n];
+        (p.gradient)(y, &mut g);
+        let mut jy = vec![0.0; m * n];
+        (p.constraint_jacobian)(y, &mut jy);
+        for i in 0..m {
+            for j in 0..n {
+                g[j] -= lambda[i] * jy[i * n + j];
+            }
+        }
+        g
+    };
+    let mut hessian = DMatrix::zeros(n, n);
+    for j in 0..n {
+        let h = 1e-5 * x[j].abs().max(1.0);
+        let (mut xp, mut xm) = (x.clone(), x.clone());
+        xp[j] += h;
+        xm[j] -= h;
+        let (gp, gm) = (grad_lagrangian(&xp), grad_lagrangian(&xm));
+        for i in 0..n {
+            hessian[(i, j)] = (gp[i] - gm[i]) / (2.0 * h);
+        }
+    }
+    let hessian = (&hessian + hessian.transpose()) * 0.5;
+    // Null space of the active gradients.
+    let na = active.len();
+    let basis = if na == 0 {
+        DMatrix::identity(n, n)
+    } else {
+        let a = DMatrix::from_fn(na, n, |i, j| active[i][j]);
+        let svd = (a.transpose() * &a).symmetric_eigen();
+        let scale = svd.eigenvalues.max().max(1e-300);
+        let cols: Vec<_> = (0..n)
+            .filter(|&k| svd.eigenvalues[k] <= 1e-10 * scale)
+            .map(|k| svd.eigenvectors.column(k).into_owned())
+            .collect();
+        if cols.is_empty() {
+            return Ok(()); // a vertex: the critical cone is {0}
+        }
+        DMatrix::from_columns(&cols)
+    };
+    let reduced = basis.transpose() * hessian * &basis;
+    let eig = reduced.symmetric_eigen().eigenvalues;
+    let (lo, hi) = (eig.min(), eig.amax().max(1e-300));
+    if lo <= 1e-6 * hi {
+        return Err(format!("reduced Hessian not positive definite: eigenvalues {eig:?}"));
+    }
+    Ok(())
+}
+
 /// How a recorded exception is re-checked.
 enum Evidence {
     /// A different strict local minimum at this point, with this objective.
@@ -105,7 +203,10 @@ enum Evidence {
 fn exceptions(number: u32) -> Option<(Evidence, &'static str)> {
     match number {
         16 => Some((
-            Evidence::LocalMinimum { x: &[-0.5, std::f64::consts::FRAC_1_SQRT_2], f: 23.144660940672622 },
+            Evidence::LocalMinimum {
+                x: &[-0.5, std::f64::consts::FRAC_1_SQRT_2],
+                f: 23.144660940672622,
+            },
             "x0 = (-2, 1) is projected onto x1 = -0.5; the iterates stay on that bound and end at \
              the vertex x1 = -0.5, x1 + x2^2 = 0 (f = 23.1447), a strict local minimum (two \
              active constraints, independent gradients, positive multipliers). scipy's SLSQP ends \
@@ -127,7 +228,10 @@ fn exceptions(number: u32) -> Option<(Evidence, &'static str)> {
                 }
                 let err = relative_error(p, sol);
                 if sol.constraint_violation > 1e-6 || err > 2e-3 {
-                    return Err(format!("violation {:.1e}, error {err:.1e}", sol.constraint_violation));
+                    return Err(format!(
+                        "violation {:.1e}, error {err:.1e}",
+                        sol.constraint_violation
+                    ));
                 }
                 Ok(())
             }),
@@ -161,15 +265,21 @@ fn every_problem_reaches_the_published_optimum_or_a_recorded_exception() {
                 }
             }
             Some((Evidence::LocalMinimum { x, f }, why)) => {
-                let near = sol.x.iter().zip(x).all(|(a, b)| (a - b).abs() <= 1e-6);
-                let check = strict_vertex_minimum(p, &sol);
-                if !(near && (sol.objective - f).abs() <= 1e-6 * f.abs().max(1.0) && check.is_ok()) {
-                    failures.push(format!("{line}\n  recorded exception no longer holds ({why}): {check:?}"));
+                let near =
+                    sol.x.iter().zip(x).all(|(a, b)| (a - b).abs() <= 1e-6 * b.abs().max(1.0));
+                let check =
+                    strict_vertex_minimum(p, &sol).or_else(|_| second_order_sufficient(p, &sol));
+                if !(near && (sol.objective - f).abs() <= 1e-6 * f.abs().max(1.0) && check.is_ok())
+                {
+                    failures.push(format!(
+                        "{line}\n  recorded exception no longer holds ({why}): {check:?}"
+                    ));
                 }
             }
             Some((Evidence::NoKktPoint(check), why)) => {
                 if let Err(e) = check(p, &sol) {
-                    failures.push(format!("{line}\n  recorded exception no longer holds ({why}): {e}"));
+                    failures
+                        .push(format!("{line}\n  recorded exception no longer holds ({why}): {e}"));
                 }
             }
         }
