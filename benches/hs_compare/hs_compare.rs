@@ -36,6 +36,7 @@ fn main() {
             "fevals": sol.function_evaluations,
             "gevals": sol.gradient_evaluations,
             "qp_solves": sol.qp_solves,
+            "qp_clarabel": sol.qp_interior_point_solves,
             "f": sol.objective,
             "f_star": if p.f_star.is_finite() { Some(p.f_star) } else { None },
             "error": if error.is_finite() { Some(error) } else { None },

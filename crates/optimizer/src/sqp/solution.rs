@@ -68,6 +68,8 @@ pub struct SqpSolution {
     pub gradient_evaluations: usize,
     /// Number of QP subproblems solved (including elastic, feasibility and correction QPs).
     pub qp_solves: usize,
+    /// How many of them needed Clarabel (the others were solved on the remembered active set).
+    pub qp_interior_point_solves: usize,
     /// Final l1 penalty parameter of the merit function.
     pub penalty: f64,
 }

@@ -186,9 +186,11 @@ impl SqpSolver {
             kkt: KktResiduals::default(),
         };
         let qp_solves_before = run.ws.qp.plain.solves + run.ws.qp.elastic.solves;
+        let ipm_before = run.ws.qp.plain.clarabel_solves + run.ws.qp.elastic.clarabel_solves;
         let status = run.iterate(x0, &mut callback)?;
         let mut solution = run.solution(status);
         solution.qp_solves -= qp_solves_before;
+        solution.qp_interior_point_solves -= ipm_before;
         Ok(solution)
     }
 }
@@ -849,6 +851,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
             function_evaluations: self.function_evaluations,
             gradient_evaluations: self.gradient_evaluations,
             qp_solves: ws.qp.plain.solves + ws.qp.elastic.solves,
+            qp_interior_point_solves: ws.qp.plain.clarabel_solves + ws.qp.elastic.clarabel_solves,
             penalty: self.merit.max_weight(),
         }
     }
