@@ -1,4 +1,46 @@
 //! # semiactive-controller
 //!
-//! A `no_std`, allocation-free scheduled skyhook controller.
+//! A `no_std`, allocation-free scheduled skyhook controller for a semi-active (MR-damper)
+//! suspension, after Turnip & Hong: from the measured relative displacement `zs - zu` [m] and
+//! the vehicle speed [m/s] it estimates the relative and absolute body velocities, the road class
+//! and the excitation band, looks up the damping coefficients `(c1, c2)` [Ns/m] of the
+//! modified skyhook law `u = c1 (zs' - zu') + c2 zs'` in a [`Schedule`], clips the force to what
+//! the damper can give (eq. 6 and 7), and turns it into a coil current and a PWM duty ratio.
+//!
+//! - [`schedule`]: the `(road, band) -> (c1, c2)` table, with Rust/C export behind `std`;
+//! - [`estimator`]: differentiator, Kalman update, road-class and band estimators, switching
+//!   with hysteresis and dwell, rate limiter;
+//! - [`force_law`]: eq. (6) and (7);
+//! - [`damper`]: the MR damper's force-velocity-current map and its inverse; [`pwm`]: the duty;
+//! - [`fail_safe`]: sensor screening and fallback;
+//! - [`controller`]: [`Config`], [`State`] and [`step`].
+//!
+//! `f32` on the hot path, `libm` for float functions, no indexing that can fail, no panics on any
+//! input. Features: `std` (default; the export helpers), `serde` (derives, `no_std`-compatible).
 #![cfg_attr(not(any(test, feature = "std")), no_std)]
+
+pub mod controller;
+pub mod damper;
+mod error;
+pub mod estimator;
+pub mod fail_safe;
+pub mod force_law;
+mod interp;
+pub mod pwm;
+pub mod schedule;
+#[cfg(feature = "std")]
+mod schedule_export;
+#[cfg(feature = "serde")]
+mod serde_array;
+
+pub use controller::{Config, Flags, Measurement, Output, Settings, State, step};
+pub use damper::{DAMPER_CURRENTS, DAMPER_VELOCITIES, DamperMap, DefaultDamperMap, MrDamperModel};
+pub use error::ConfigError;
+pub use estimator::{KALMAN_NODES, KalmanNode, KalmanTable, RMS_SPEED_NODES, RoadRmsTable};
+pub use fail_safe::SensorLimits;
+pub use force_law::{ForceCommand, semi_active_demand, semi_active_force};
+pub use pwm::PwmDriver;
+pub use schedule::{
+    Cell, CellStatus, PAPER_BAND_LOWER_HZ, PAPER_BANDS, PAPER_ROADS, PaperSchedule, RoadInfo,
+    Schedule, VehicleInfo,
+};

@@ -1,0 +1,390 @@
+//! The scheduled skyhook controller (the online half of the paper, its Figure 4).
+//!
+//! Each sample, from the measured relative displacement `zs - zu` [m] and speed [m/s]:
+//!
+//! 1. screen the sample ([`crate::fail_safe`]); in the fallback, command the fixed current;
+//! 2. estimate the relative velocity (filtered differentiator), the body velocity (steady-state
+//!    Kalman filter, corrected with this sample), the road class (windowed RMS against the
+//!    model's prediction) and the excitation band (filter-bank energies);
+//! 3. look up `(c1, c2)` for `(class, band)` in the schedule and rate-limit the change;
+//! 4. the semi-active force: eq. (6) with `c_min`, then eq. (7) limits from the damper map;
+//! 5. the coil current from the inverse damper map, and the PWM duty ratio;
+//! 6. predict the Kalman state over the next sample with the force commanded.
+//!
+//! [`Config`] (validated, `Copy`) is kept apart from [`State`] (fixed size), so one configuration
+//! can serve all four wheels. Nothing here allocates or panics, whatever the input.
+
+use crate::damper::DefaultDamperMap;
+use crate::error::{ConfigError, check_positive, check_range};
+use crate::estimator::{
+    BandDetector, BandDetectorState, Differentiator, DifferentiatorState, KalmanState, KalmanTable,
+    RateLimiter, RateLimiterState, RoadClassifier, RoadClassifierState, RoadRmsTable,
+};
+use crate::fail_safe::{FailSafeState, SensorLimits, fault};
+use crate::force_law::semi_active_force;
+use crate::pwm::PwmDriver;
+use crate::schedule::{MAX_DAMPING, Schedule};
+
+/// Status bits of an [`Output`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Flags(pub u16);
+
+impl Flags {
+    /// A measured value is NaN or infinite ([`fault::NON_FINITE`]).
+    pub const NON_FINITE: u16 = fault::NON_FINITE;
+    /// A measured value is outside its plausible range ([`fault::OUT_OF_RANGE`]).
+    pub const OUT_OF_RANGE: u16 = fault::OUT_OF_RANGE;
+    /// The sample is stale or missing ([`fault::STALE`]).
+    pub const STALE: u16 = fault::STALE;
+    /// The fail-safe fallback (fixed current) is in force.
+    pub const FAIL_SAFE: u16 = 1 << 3;
+    /// Eq. (6) chose the `c_min` branch.
+    pub const PASSIVE_BRANCH: u16 = 1 << 4;
+    /// Eq. (7) limited the force to the damper's range.
+    pub const CLIPPED: u16 = 1 << 5;
+    /// The damping coefficients are still slewing toward the scheduled ones.
+    pub const RATE_LIMITED: u16 = 1 << 6;
+    /// The active schedule cell violates its constraints: the paper's advice is to tell other
+    /// systems (ABS, ECS) to slow the vehicle.
+    pub const INFEASIBLE_CELL: u16 = 1 << 7;
+    /// The speed is below the classifier's minimum: the road class is held.
+    pub const LOW_SPEED: u16 = 1 << 8;
+    /// The road class changed at this sample.
+    pub const ROAD_CHANGED: u16 = 1 << 9;
+    /// The band changed at this sample.
+    pub const BAND_CHANGED: u16 = 1 << 10;
+
+    /// `true` if every bit of `bits` is set.
+    pub const fn contains(self, bits: u16) -> bool {
+        self.0 & bits == bits
+    }
+}
+
+/// One sample from the sensors.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Measurement {
+    /// Relative displacement `zs - zu` [m] from the static equilibrium (positive: extension).
+    pub rel_displacement: f32,
+    /// Vehicle speed [m/s].
+    pub speed: f32,
+    /// Sample time [us], free-running and wrapping.
+    pub timestamp_us: u32,
+}
+
+/// What the controller commands and reports for one sample. Every value is finite; `current`
+/// lies in the damper map's range and `force` is the map's force at `current` and the estimated
+/// relative velocity.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Output {
+    /// Expected damper force [N] (positive: resisting extension).
+    pub force: f32,
+    /// Coil current command [A].
+    pub current: f32,
+    /// PWM duty ratio in `[0, 1]`.
+    pub duty: f32,
+    /// Active road class (row of the schedule).
+    pub road: u8,
+    /// Active excitation band (column of the schedule).
+    pub band: u8,
+    /// Damping coefficient in use on the relative velocity [Ns/m].
+    pub c1: f32,
+    /// Damping coefficient in use on the body velocity [Ns/m].
+    pub c2: f32,
+    /// Estimated relative velocity `zs' - zu'` [m/s].
+    pub rel_velocity: f32,
+    /// Estimated body velocity `zs'` [m/s].
+    pub body_velocity: f32,
+    /// Status bits, see [`Flags`].
+    pub flags: Flags,
+}
+
+/// Everything the controller needs, as plain values: a flat settings struct (one field per
+/// setting) from which [`Config::new`] derives and checks the filter coefficients.
+///
+/// [`Settings::new`] fills the tuning with the documented defaults; the tables (`schedule`,
+/// `kalman`, `road_rms`) come from the offline design (the facade's `controller_design`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings<const ROADS: usize, const BANDS: usize> {
+    /// Controller sample rate [Hz] (default 1000).
+    pub sample_rate_hz: f32,
+    /// The damping schedule.
+    pub schedule: Schedule<ROADS, BANDS>,
+    /// The damper's force-velocity-current map.
+    pub damper: DefaultDamperMap,
+    /// The coil driver.
+    pub driver: PwmDriver,
+    /// Eq. (6)'s least damping `c_min` [Ns/m] (default 300).
+    pub c_min: f32,
+    /// Low-pass corner of the relative-velocity differentiator [Hz] (default 50).
+    pub velocity_cutoff_hz: f32,
+    /// Kalman filter tabulated over speed.
+    pub kalman: KalmanTable,
+    /// Predicted RMS of the relative displacement per class and speed.
+    pub road_rms: RoadRmsTable<ROADS>,
+    /// Time constant of the RMS window [s] (default 2).
+    pub road_window_s: f32,
+    /// Time constant of the offset-removing mean [s] (default 20).
+    pub road_mean_window_s: f32,
+    /// Road-class hysteresis in log-RMS units (default 0.15).
+    pub road_hysteresis: f32,
+    /// Road-class minimum dwell [s] (default 1).
+    pub road_dwell_s: f32,
+    /// Speed below which the class is held [m/s] (default 2).
+    pub min_classify_speed: f32,
+    /// Time constant of the band energies [s] (default 0.5).
+    pub band_window_s: f32,
+    /// Relative band hysteresis (default 0.3: a challenger needs 30 % more energy).
+    pub band_hysteresis: f32,
+    /// Band minimum dwell [s] (default 0.5).
+    pub band_dwell_s: f32,
+    /// Weight of each band's energy (default 1).
+    pub band_weights: [f32; BANDS],
+    /// Largest rate of change of `c1` and `c2` [Ns/m per s] (default 20 000: 0-4000 in 0.2 s).
+    pub damping_rate: f32,
+    /// Sensor screening and fallback.
+    pub limits: SensorLimits,
+}
+
+impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
+    /// Default tuning at 1 kHz around the given tables, the default damper map and driver.
+    pub fn new(
+        schedule: Schedule<ROADS, BANDS>,
+        kalman: KalmanTable,
+        road_rms: RoadRmsTable<ROADS>,
+    ) -> Self {
+        let sample_rate_hz = 1000.0;
+        Self {
+            sample_rate_hz,
+            schedule,
+            damper: DefaultDamperMap::mr_default(),
+            driver: PwmDriver::DEFAULT,
+            c_min: 300.0,
+            velocity_cutoff_hz: 50.0,
+            kalman,
+            road_rms,
+            road_window_s: 2.0,
+            road_mean_window_s: 20.0,
+            road_hysteresis: 0.15,
+            road_dwell_s: 1.0,
+            min_classify_speed: 2.0,
+            band_window_s: 0.5,
+            band_hysteresis: 0.3,
+            band_dwell_s: 0.5,
+            band_weights: [1.0; BANDS],
+            damping_rate: 20_000.0,
+            limits: SensorLimits::for_vehicle(schedule.vehicle.rattle_space, sample_rate_hz),
+        }
+    }
+}
+
+/// The validated configuration: the settings plus the coefficients derived from them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Config<const ROADS: usize, const BANDS: usize> {
+    settings: Settings<ROADS, BANDS>,
+    differentiator: Differentiator,
+    road: RoadClassifier<ROADS>,
+    band: BandDetector<BANDS>,
+    limiter: RateLimiter,
+}
+
+impl<const ROADS: usize, const BANDS: usize> Config<ROADS, BANDS> {
+    /// Checks `settings` and derives the filters.
+    ///
+    /// # Errors
+    /// A [`ConfigError`] naming the first offending field.
+    pub fn new(settings: &Settings<ROADS, BANDS>) -> Result<Self, ConfigError> {
+        let s = settings;
+        let fs = check_range("sample_rate_hz", s.sample_rate_hz, 1.0, 1.0e6)?;
+        s.schedule.validate()?;
+        let d = &s.damper;
+        let damper = DefaultDamperMap::new(*d.velocities(), *d.currents(), *d.forces())?;
+        s.kalman.validate()?;
+        check_range("c_min", s.c_min, 0.0, MAX_DAMPING)?;
+        s.limits.validate((damper.min_current(), damper.max_current()))?;
+        check_positive("driver.supply_voltage", s.driver.max_current())?;
+        let road = RoadClassifier::new(
+            &s.road_rms,
+            s.road_window_s,
+            s.road_mean_window_s,
+            s.road_hysteresis,
+            s.road_dwell_s,
+            s.min_classify_speed,
+            fs,
+        )?;
+        let band = BandDetector::new(
+            &s.schedule.band_lower_hz,
+            &s.band_weights,
+            s.band_window_s,
+            s.band_hysteresis,
+            s.band_dwell_s,
+            fs,
+        )?;
+        Ok(Self {
+            settings: *s,
+            differentiator: Differentiator::new(s.velocity_cutoff_hz, fs)?,
+            road,
+            band,
+            limiter: RateLimiter::new("damping_rate", s.damping_rate, fs)?,
+        })
+    }
+
+    /// The settings this configuration was made from.
+    pub const fn settings(&self) -> &Settings<ROADS, BANDS> {
+        &self.settings
+    }
+
+    /// One controller step: see the [module documentation](self).
+    pub fn step(&self, state: &mut State<BANDS>, m: &Measurement) -> Output {
+        step(state, self, m)
+    }
+}
+
+/// Everything the controller remembers between samples (fixed size, no allocation).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct State<const BANDS: usize> {
+    fail_safe: FailSafeState,
+    differentiator: DifferentiatorState,
+    kalman: KalmanState,
+    road: RoadClassifierState,
+    band: BandDetectorState<BANDS>,
+    c1: RateLimiterState,
+    c2: RateLimiterState,
+    last_rel_velocity: f32,
+}
+
+impl<const BANDS: usize> State<BANDS> {
+    /// Power-on state: in the fail-safe fallback, estimators at rest, class and band 0.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// `true` while the fail-safe fallback is in force.
+    pub const fn fail_safe(&self) -> bool {
+        self.fail_safe.active()
+    }
+    /// The Kalman filter's state estimate `[zs, zs', zu, zu', zr]`.
+    pub const fn kalman_estimate(&self) -> &[f32; 5] {
+        self.kalman.estimate()
+    }
+    /// The road classifier's windowed RMS of the relative displacement [m].
+    pub fn road_rms(&self) -> f32 {
+        self.road.rms()
+    }
+    /// The band detector's energies.
+    pub const fn band_energies(&self) -> &[f32; BANDS] {
+        self.band.energies()
+    }
+}
+
+/// Bounds `x` to `[lo, hi]`, mapping NaN to `lo`.
+fn bounded(x: f32, lo: f32, hi: f32) -> f32 {
+    if x >= lo { x.min(hi) } else { lo }
+}
+
+/// One controller step (see the [module documentation](self)): screens `m`, updates the
+/// estimators, and returns the command. Never panics; the output is always finite and within the
+/// damper's range.
+pub fn step<const ROADS: usize, const BANDS: usize>(
+    state: &mut State<BANDS>,
+    config: &Config<ROADS, BANDS>,
+    m: &Measurement,
+) -> Output {
+    let s = &config.settings;
+    let damper = &s.damper;
+    let (i_min, i_max) = (damper.min_current(), damper.max_current());
+    let faults = state.fail_safe.screen(&s.limits, m.rel_displacement, m.speed, m.timestamp_us);
+    let mut flags = faults;
+
+    if faults != 0 {
+        // Faulty sample: keep it away from the estimators, and restart the signal filters on
+        // the next good one (the gap would otherwise read as a step).
+        state.differentiator.reset();
+        state.kalman.reset();
+        state.band.reset_filters();
+    } else {
+        let x = m.rel_displacement;
+        let v = m.speed;
+        let v_rel = config.differentiator.update(&mut state.differentiator, x);
+        let node = s.kalman.node(v);
+        KalmanTable::correct(node, &mut state.kalman, x);
+        let v_body = state.kalman.body_velocity();
+        if config.road.update(&mut state.road, x, v) {
+            flags |= Flags::ROAD_CHANGED;
+        }
+        if v < s.min_classify_speed {
+            flags |= Flags::LOW_SPEED;
+        }
+        if config.band.update(&mut state.band, v_rel) {
+            flags |= Flags::BAND_CHANGED;
+        }
+        state.last_rel_velocity = v_rel;
+
+        if !state.fail_safe.active() {
+            let road = usize::from(state.road.class());
+            let band = usize::from(state.band.band());
+            let cell = s.schedule.cell_saturating(road, band);
+            if !cell.status.is_feasible() {
+                flags |= Flags::INFEASIBLE_CELL;
+            }
+            let (c1, l1) = config.limiter.update(&mut state.c1, cell.c1);
+            let (c2, l2) = config.limiter.update(&mut state.c2, cell.c2);
+            if l1 || l2 {
+                flags |= Flags::RATE_LIMITED;
+            }
+            let cmd = semi_active_force(damper, c1, c2, s.c_min, v_rel, v_body);
+            if cmd.passive_branch {
+                flags |= Flags::PASSIVE_BRANCH;
+            }
+            if cmd.clipped {
+                flags |= Flags::CLIPPED;
+            }
+            let current = bounded(damper.current_for(cmd.force, v_rel), i_min, i_max);
+            let force = damper.force(v_rel, current);
+            KalmanTable::predict(node, &mut state.kalman, force);
+            let out = Output {
+                force,
+                current,
+                duty: s.driver.duty(current),
+                road: state.road.class(),
+                band: state.band.band(),
+                c1,
+                c2,
+                rel_velocity: v_rel,
+                body_velocity: v_body,
+                flags: Flags(flags),
+            };
+            if out.force.is_finite() && out.rel_velocity.is_finite() && v_body.is_finite() {
+                return out;
+            }
+            // unreachable for a validated configuration and finite input; fall through to the
+            // fallback rather than return a non-finite value
+            state.kalman.reset();
+            state.differentiator.reset();
+        } else {
+            // recovering: the estimators warm up on good samples; the Kalman prediction uses
+            // the force the fallback current gives
+            let f = damper.force(v_rel, s.limits.fallback_current);
+            KalmanTable::predict(node, &mut state.kalman, f);
+        }
+    }
+
+    // fallback: fixed current
+    flags |= Flags::FAIL_SAFE;
+    let current = bounded(s.limits.fallback_current, i_min, i_max);
+    let v_rel = if state.last_rel_velocity.is_finite() { state.last_rel_velocity } else { 0.0 };
+    let body = state.kalman.body_velocity();
+    Output {
+        force: damper.force(v_rel, current),
+        current,
+        duty: s.driver.duty(current),
+        road: state.road.class(),
+        band: state.band.band(),
+        c1: state.c1.value(),
+        c2: state.c2.value(),
+        rel_velocity: v_rel,
+        body_velocity: if body.is_finite() { body } else { 0.0 },
+        flags: Flags(flags),
+    }
+}
