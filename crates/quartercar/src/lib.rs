@@ -18,3 +18,6 @@ mod vehicle;
 pub use error::ModelError;
 pub use road::{ISO8608_DEFAULT_CUTOFF, ISO8608_N0, IsoClass, Road, RoadFields};
 pub use vehicle::{GRAVITY, QuarterCar, QuarterCarFields};
+
+pub mod observer;
+pub mod simulation;

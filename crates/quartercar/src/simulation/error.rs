@@ -1,0 +1,59 @@
+//! Errors of the time-domain simulation: invalid inputs, each naming its field.
+
+use thiserror::Error;
+
+/// An invalid input to the simulation.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SimulationError {
+    /// A parameter is not positive and finite.
+    #[error("{field} must be positive and finite, got {value}")]
+    NonPositive {
+        /// The parameter's name, e.g. `"dt"` or `"segments[2].speed"`.
+        field: &'static str,
+        /// The value that was given.
+        value: f64,
+    },
+    /// A parameter is negative or not finite.
+    #[error("{field} must be finite and >= 0, got {value}")]
+    Negative {
+        /// The parameter's name.
+        field: &'static str,
+        /// The value that was given.
+        value: f64,
+    },
+    /// The road profile has no segment.
+    #[error("the road profile has no segment")]
+    EmptyProfile,
+    /// The controller period is not a whole number of integration steps.
+    #[error("the controller period 1/{rate_hz} s is not a whole multiple of dt = {dt} s")]
+    IncommensurateRate {
+        /// The controller rate [Hz].
+        rate_hz: f64,
+        /// The integration step [s].
+        dt: f64,
+    },
+    /// The force law returned a non-finite force.
+    #[error("the force law returned a non-finite force ({value}) at t = {t} s")]
+    NonFiniteForce {
+        /// The simulated time [s].
+        t: f64,
+        /// The value returned.
+        value: f64,
+    },
+}
+
+pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64, SimulationError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(SimulationError::NonPositive { field, value })
+    }
+}
+
+pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64, SimulationError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(SimulationError::Negative { field, value })
+    }
+}
