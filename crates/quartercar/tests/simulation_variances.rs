@@ -1,0 +1,69 @@
+//! The time-domain simulation reproduces the analytic variances of the linear system.
+//!
+//! The unclipped linear damper `u = c1 (zs' - zu') + c2 zs'`, evaluated continuously (at every
+//! RK4 stage, step 0.5 ms), driven by the simulated road (exact OU discretisation), gives RMS
+//! values of the six outputs within 3 % of the stationary values of the spec's state-space form
+//! (section 4: a Lyapunov solve, `semiactive_quartercar::observer::stationary_variances`, which
+//! agrees with `../shared/reference/variances.json` to 1e-8).
+//!
+//! Statistical error: each run lasts 2000 s after a 5 s warm-up. The slowest correlation times
+//! are the road's `1/(a v)` (0.17-0.33 s here) and the body mode's decay `1/(zeta w_b)`
+//! (about 0.4 s), so the mean square of an output has a relative standard error of about
+//! `sqrt(2 tau / T) = sqrt(2 * 0.4 / 2000) = 2 %`, i.e. about 1 % on the RMS. The test measures
+//! it by batch means (100 batches of 20 s, much longer than the correlation times) and requires
+//! it to be below 1.2 % for every output, so 3 % is a test at about 3 standard errors or more,
+//! not a loosened tolerance. The seed is fixed, so the run is reproducible.
+
+use semiactive_quartercar::observer::{OUTPUT_NAMES, stationary_variances};
+use semiactive_quartercar::simulation::{LinearDamper, RoadProfile, SimulationOptions, simulate};
+use semiactive_quartercar::{QuarterCar, Road};
+
+fn check(road: Road, speed: f64, c1: f64, c2: f64, seed: u64) {
+    let car = QuarterCar::default();
+    let duration = 2005.0;
+    let profile = RoadProfile::constant(road, speed, duration).unwrap();
+    let opts = SimulationOptions {
+        dt: 5.0e-4,
+        record_every: 0,
+        warm_up: 5.0,
+        batch_duration: 20.0,
+        seed,
+        ..Default::default()
+    };
+    let mut law = LinearDamper { c1, c2 };
+    let result = simulate(&car, &profile, &mut law, &opts).unwrap();
+    assert_eq!(result.batch_mean_square.len(), 100);
+    let analytic = stationary_variances(&car, &road, speed, c1, c2).unwrap();
+    let rms = result.rms();
+    let se = result.rms_relative_error();
+    for l in 0..6 {
+        let expect = analytic[l].sqrt();
+        let rel = rms[l] / expect - 1.0;
+        println!(
+            "a={} v={speed} c=({c1}, {c2}) {:>16}: sim {:.5e} analytic {:.5e} diff {:+.2} % (se {:.2} %)",
+            road.a(),
+            OUTPUT_NAMES[l],
+            rms[l],
+            expect,
+            100.0 * rel,
+            100.0 * se[l]
+        );
+        assert!(se[l] < 0.012, "{}: standard error {se:?} too large for a fair test", OUTPUT_NAMES[l]);
+        assert!(rel.abs() < 0.03, "{}: {rel}", OUTPUT_NAMES[l]);
+    }
+}
+
+#[test]
+fn asphalt_skyhook_dominated() {
+    check(Road::asphalt(), 15.0, 1000.0, 3000.0, 11);
+}
+
+#[test]
+fn concrete_mixed() {
+    check(Road::concrete(), 20.0, 1500.0, 1000.0, 12);
+}
+
+#[test]
+fn rough_passive() {
+    check(Road::rough(), 30.0, 3000.0, 0.0, 13);
+}
