@@ -1,9 +1,11 @@
 //! Excitation-band estimation: which band holds most of the signal's energy now.
 //!
-//! A bank of one biquad per band filters the estimated relative velocity: band 0
-//! (`[0, f1)`) by a Butterworth low-pass at `f1`, a middle band `[fj, fj+1)` by a unit-peak
-//! band-pass centred at `sqrt(fj fj+1)` with bandwidth `fj+1 - fj`, the last band (`[fB, inf)`)
-//! by a Butterworth high-pass at `fB`. Each output is squared and averaged with a first-order
+//! A bank of two cascaded biquads (fourth order) per band filters the estimated relative
+//! velocity: band 0 (`[0, f1)`) by a fourth-order Butterworth low-pass at `f1` (sections of
+//! quality 0.5412 and 1.3066), a middle band `[fj, fj+1)` by two unit-peak band-pass sections
+//! centred at `sqrt(fj fj+1)` with bandwidth `fj+1 - fj`, the last band (`[fB, inf)`) by a
+//! fourth-order Butterworth high-pass at `fB`. Fourth order keeps the leakage of the strong
+//! wheel-hop peak (near 10 Hz) into the neighbouring bands small. Each output is squared and averaged with a first-order
 //! window (`window_s`), weighted (`weights`, default 1), and the band with the largest energy is
 //! the "dominant frequency" band. A change is proposed only when the challenger's energy exceeds
 //! the incumbent's by the factor `1 + hysteresis`, and taken after the dwell time.
@@ -12,7 +14,7 @@
 //! road has two peaks (body mode near 1-1.5 Hz, wheel hop near 10 Hz); a zero-crossing rate
 //! returns a frequency between them that may lie in a band holding little energy, whereas the
 //! bank answers the question the schedule asks (which band's damping matters most now). It costs
-//! five multiply-adds and one square per band and sample.
+//! ten multiply-adds and one square per band and sample.
 //!
 //! Why the relative velocity rather than the displacement: the road's displacement spectrum
 //! falls as `1/w^2`, so the displacement is dominated by the lowest band whatever the road
@@ -27,7 +29,7 @@ use crate::error::{ConfigError, check_increasing, check_range};
 /// Coefficients of the band detector.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BandDetector<const BANDS: usize> {
-    filters: [Biquad; BANDS],
+    filters: [[Biquad; 2]; BANDS],
     weights: [f32; BANDS],
     alpha: f32,
     hysteresis: f32,
@@ -37,7 +39,7 @@ pub struct BandDetector<const BANDS: usize> {
 /// Filter states, band energies and the switching state.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BandDetectorState<const BANDS: usize> {
-    filters: [BiquadState; BANDS],
+    filters: [[BiquadState; 2]; BANDS],
     energy: [f32; BANDS],
     selector: Selector,
 }
@@ -45,7 +47,7 @@ pub struct BandDetectorState<const BANDS: usize> {
 impl<const BANDS: usize> Default for BandDetectorState<BANDS> {
     fn default() -> Self {
         Self {
-            filters: [BiquadState::default(); BANDS],
+            filters: [[BiquadState::default(); 2]; BANDS],
             energy: [0.0; BANDS],
             selector: Selector::default(),
         }
@@ -64,7 +66,7 @@ impl<const BANDS: usize> BandDetectorState<BANDS> {
     /// Clears the filters' delay lines (after a gap in the signal) but keeps the energies and
     /// the active band.
     pub fn reset_filters(&mut self) {
-        self.filters = [BiquadState::default(); BANDS];
+        self.filters = [[BiquadState::default(); 2]; BANDS];
     }
 }
 
@@ -89,19 +91,23 @@ impl<const BANDS: usize> BandDetector<BANDS> {
         }
         check_increasing("schedule.band_lower_hz", band_lower_hz)?;
         let fs = sample_rate_hz;
-        let q = core::f32::consts::FRAC_1_SQRT_2;
-        let mut filters = [Biquad::default(); BANDS];
+        // fourth-order Butterworth = two sections of these qualities
+        let (q1, q2) = (0.541_196_1, 1.306_563);
+        let mut filters = [[Biquad::default(); 2]; BANDS];
         for (j, f) in filters.iter_mut().enumerate() {
             let lo = band_lower_hz.get(j).copied().unwrap_or(0.0);
             let hi = band_lower_hz.get(j + 1).copied();
             *f = match (j, hi) {
-                // a single band: pass everything (a filter that is the identity)
-                (0, None) => Biquad::lowpass(0.45 * fs, q, fs)?,
-                (0, Some(hi)) => Biquad::lowpass(hi, q, fs)?,
-                (_, None) => Biquad::highpass(lo, q, fs)?,
+                // a single band: pass (almost) everything
+                (0, None) => {
+                    [Biquad::lowpass(0.45 * fs, q1, fs)?, Biquad::lowpass(0.45 * fs, q2, fs)?]
+                }
+                (0, Some(hi)) => [Biquad::lowpass(hi, q1, fs)?, Biquad::lowpass(hi, q2, fs)?],
+                (_, None) => [Biquad::highpass(lo, q1, fs)?, Biquad::highpass(lo, q2, fs)?],
                 (_, Some(hi)) => {
                     let centre = libm::sqrtf(lo * hi);
-                    Biquad::bandpass(centre, centre / (hi - lo), fs)?
+                    let section = Biquad::bandpass(centre, centre / (hi - lo), fs)?;
+                    [section, section]
                 }
             };
         }
@@ -128,11 +134,13 @@ impl<const BANDS: usize> BandDetector<BANDS> {
         let mut current_e = 0.0;
         let bank = self.filters.iter().zip(self.weights.iter());
         let st = state.filters.iter_mut().zip(state.energy.iter_mut());
-        for (j, ((filter, &w), (fs, e))) in bank.zip(st).enumerate() {
-            let y = filter.update(fs, v);
+        for (j, ((sections, &w), (fs, e))) in bank.zip(st).enumerate() {
+            let [f1, f2] = sections;
+            let [s1, s2] = fs;
+            let y = f2.update(s2, f1.update(s1, v));
             *e += self.alpha * (w * y * y - *e);
             if !e.is_finite() {
-                *fs = BiquadState::default();
+                *fs = [BiquadState::default(); 2];
                 *e = 0.0;
             }
             if *e > best_e {

@@ -1,0 +1,379 @@
+//! Offline (std) design of the controller's configuration from the quarter-car model.
+//!
+//! The controller (`semiactive_controller`) runs on `f32` tables; this module fills them:
+//!
+//! - [`kalman_table`]: the steady-state Kalman filter of the body velocity
+//!   ([`semiactive_quartercar::observer::design_kalman`]) at [`KALMAN_NODES`] speeds, on a
+//!   nominal road;
+//! - [`road_rms_table`]: the RMS of the relative displacement the model predicts for each road
+//!   class at [`RMS_SPEED_NODES`] speeds, either from the linear system's stationary covariance
+//!   ([`RmsPrediction::Linear`], instantaneous, but it ignores the semi-active clipping) or from a
+//!   time-domain simulation of the clipped semi-active law with the damper map
+//!   ([`RmsPrediction::SemiActive`], the default: the clipping of eq. 6 makes the real damping
+//!   smaller than the linear law's, and the rattle RMS changes by up to a factor 2 with the
+//!   damping, as much as between two road classes);
+//! - [`design_settings`] / [`design_config`]: the whole configuration around a schedule.
+//!
+//! It also provides the force laws that put the controller or an ideal semi-active damper into
+//! the quarter-car simulation: [`ControllerLaw`], [`IdealSemiActive`], [`PassiveDamper`].
+
+use semiactive_controller::estimator::{KALMAN_NODES, RMS_SPEED_NODES};
+use semiactive_controller::{
+    Config, ConfigError, DefaultDamperMap, KalmanNode, KalmanTable, Measurement, Output,
+    RoadRmsTable, Schedule, Settings, State, semi_active_force,
+};
+use semiactive_quartercar::observer::{
+    KalmanNoise, ObserverError, RiccatiStatus, design_kalman, stationary_variances,
+};
+use semiactive_quartercar::simulation::{
+    ForceLaw, ForceSampling, RoadProfile, SimState, SimulationError, SimulationOptions, simulate,
+};
+use semiactive_quartercar::{ModelError, QuarterCar, Road};
+
+/// What can go wrong in the offline design.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DesignError {
+    /// The Kalman design or a covariance was given bad input.
+    #[error(transparent)]
+    Observer(#[from] ObserverError),
+    /// A simulation was given bad input.
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+    /// A model parameter (e.g. a schedule's road data) is invalid.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The resulting controller configuration is invalid.
+    #[error("controller configuration: {0}")]
+    Config(ConfigError),
+    /// A speed grid is not positive, finite and strictly increasing.
+    #[error("{field} must be positive, finite and strictly increasing")]
+    InvalidSpeeds {
+        /// `"kalman_speeds"` or `"rms_speeds"`.
+        field: &'static str,
+    },
+    /// The Riccati equation of the Kalman design did not converge.
+    #[error("the Kalman design at {speed} m/s did not converge ({status:?})")]
+    KalmanNotConverged {
+        /// The speed [m/s].
+        speed: f64,
+        /// How the solve ended.
+        status: RiccatiStatus,
+    },
+}
+
+impl From<ConfigError> for DesignError {
+    fn from(e: ConfigError) -> Self {
+        Self::Config(e)
+    }
+}
+
+/// How [`road_rms_table`] predicts the RMS of the relative displacement.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RmsPrediction {
+    /// The linear law `c1 vrel + c2 zs'` with the class's lowest-band cell, stationary covariance.
+    Linear,
+    /// A simulation of the semi-active law (eq. 6 with `c_min`, eq. 7 with the damper map, ideal
+    /// velocities) with the class's lowest-band cell, `duration_s` seconds per point.
+    SemiActive {
+        /// Simulated time per (class, speed) [s].
+        duration_s: f64,
+        /// Seed of the simulated road.
+        seed: u64,
+    },
+}
+
+/// Settings of the offline design.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DesignOptions {
+    /// Controller sample rate [Hz] (default 1000).
+    pub sample_rate_hz: f64,
+    /// Speeds of the Kalman table [m/s].
+    pub kalman_speeds: [f64; KALMAN_NODES],
+    /// Nominal road of the Kalman filter; `None`: the schedule's middle road class.
+    pub kalman_road: Option<Road>,
+    /// Noise levels of the Kalman design.
+    pub kalman_noise: KalmanNoise,
+    /// Speeds of the predicted-RMS table [m/s].
+    pub rms_speeds: [f64; RMS_SPEED_NODES],
+    /// How the RMS table is predicted.
+    pub rms_prediction: RmsPrediction,
+    /// The damper map.
+    pub damper: DefaultDamperMap,
+    /// Eq. (6)'s `c_min` [Ns/m].
+    pub c_min: f64,
+}
+
+impl Default for DesignOptions {
+    fn default() -> Self {
+        let speeds = [2.5, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0];
+        Self {
+            sample_rate_hz: 1000.0,
+            kalman_speeds: speeds,
+            kalman_road: None,
+            kalman_noise: KalmanNoise::default(),
+            rms_speeds: speeds,
+            rms_prediction: RmsPrediction::SemiActive { duration_s: 120.0, seed: 2024 },
+            damper: DefaultDamperMap::mr_default(),
+            c_min: 300.0,
+        }
+    }
+}
+
+fn check_speeds(field: &'static str, speeds: &[f64]) -> Result<(), DesignError> {
+    let ok = speeds.iter().all(|v| v.is_finite() && *v > 0.0)
+        && speeds.windows(2).all(|w| w[0] < w[1]);
+    if ok { Ok(()) } else { Err(DesignError::InvalidSpeeds { field }) }
+}
+
+/// The schedule's road classes as quarter-car roads.
+///
+/// # Errors
+/// [`DesignError::Model`] if a class's `a` or `sigma` is not positive.
+pub fn schedule_roads<const R: usize, const B: usize>(
+    schedule: &Schedule<R, B>,
+) -> Result<[Road; R], DesignError> {
+    let mut out = [Road::asphalt(); R];
+    for (o, info) in out.iter_mut().zip(schedule.roads.iter()) {
+        *o = Road::new(f64::from(info.a), f64::from(info.sigma))?;
+    }
+    Ok(out)
+}
+
+/// The Kalman filter of `car` on the nominal `road`, tabulated at `speeds` [m/s] for the sample
+/// rate `sample_rate_hz`.
+///
+/// # Errors
+/// [`DesignError::InvalidSpeeds`], [`DesignError::Observer`] for bad noise levels or rate,
+/// [`DesignError::KalmanNotConverged`] if a Riccati solve does not converge.
+pub fn kalman_table(
+    car: &QuarterCar,
+    road: &Road,
+    sample_rate_hz: f64,
+    speeds: &[f64; KALMAN_NODES],
+    noise: &KalmanNoise,
+) -> Result<KalmanTable, DesignError> {
+    check_speeds("kalman_speeds", speeds)?;
+    let mut nodes = [KalmanNode::default(); KALMAN_NODES];
+    for (node, &v) in nodes.iter_mut().zip(speeds.iter()) {
+        let d = design_kalman(car, road, v, sample_rate_hz, noise)?;
+        if d.status != RiccatiStatus::Converged {
+            return Err(DesignError::KalmanNotConverged { speed: v, status: d.status });
+        }
+        for i in 0..5 {
+            for j in 0..5 {
+                node.ad[i][j] = d.ad[(i, j)] as f32;
+            }
+            node.bd[i] = d.bd[i] as f32;
+            node.gain[i] = d.gain[i] as f32;
+        }
+    }
+    Ok(KalmanTable { speeds: speeds.map(|v| v as f32), nodes })
+}
+
+/// The ideal semi-active damper in the simulation: eq. (6) with the true velocities, then eq.
+/// (7) with the damper map.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IdealSemiActive {
+    /// The damper map.
+    pub damper: DefaultDamperMap,
+    /// Coefficient of the relative velocity [Ns/m].
+    pub c1: f64,
+    /// Coefficient of the body velocity [Ns/m].
+    pub c2: f64,
+    /// Eq. (6)'s `c_min` [Ns/m].
+    pub c_min: f64,
+}
+
+impl ForceLaw for IdealSemiActive {
+    type Report = ();
+    fn force(&mut self, s: &SimState) -> (f64, ()) {
+        let v_rel = s.car.rel_velocity() as f32;
+        let cmd = semi_active_force(
+            &self.damper,
+            self.c1 as f32,
+            self.c2 as f32,
+            self.c_min as f32,
+            v_rel,
+            s.car.zs_dot as f32,
+        );
+        (f64::from(cmd.force), ())
+    }
+}
+
+/// A passive damper: the MR damper at a fixed coil current [A].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassiveDamper {
+    /// The damper map.
+    pub damper: DefaultDamperMap,
+    /// The fixed current [A].
+    pub current: f32,
+}
+
+impl ForceLaw for PassiveDamper {
+    type Report = ();
+    fn force(&mut self, s: &SimState) -> (f64, ()) {
+        (f64::from(self.damper.force(s.car.rel_velocity() as f32, self.current)), ())
+    }
+}
+
+/// The predicted RMS [m] of the relative displacement per class (rows of the schedule) at each
+/// of `speeds`, with each class's lowest-band cell.
+///
+/// # Errors
+/// [`DesignError`] for invalid speeds, roads or simulation settings, or an undamped cell in the
+/// linear prediction.
+#[allow(clippy::too_many_arguments)]
+pub fn road_rms_table<const R: usize, const B: usize>(
+    car: &QuarterCar,
+    schedule: &Schedule<R, B>,
+    speeds: &[f64; RMS_SPEED_NODES],
+    prediction: RmsPrediction,
+    damper: &DefaultDamperMap,
+    c_min: f64,
+    sample_rate_hz: f64,
+) -> Result<RoadRmsTable<R>, DesignError> {
+    check_speeds("rms_speeds", speeds)?;
+    let roads = schedule_roads(schedule)?;
+    let mut rms = [[0.0_f32; R]; RMS_SPEED_NODES];
+    for (row, &v) in rms.iter_mut().zip(speeds.iter()) {
+        for (r, (cell_row, road)) in row.iter_mut().zip(schedule.cells.iter().zip(roads.iter())) {
+            let cell = cell_row.first().copied().unwrap_or_default();
+            let (c1, c2) = (f64::from(cell.c1), f64::from(cell.c2));
+            let value = match prediction {
+                RmsPrediction::Linear => stationary_variances(car, road, v, c1, c2)?[3].sqrt(),
+                RmsPrediction::SemiActive { duration_s, seed } => {
+                    let profile = RoadProfile::constant(*road, v, duration_s + 5.0)?;
+                    let opts = SimulationOptions {
+                        dt: 1.0 / sample_rate_hz,
+                        sampling: ForceSampling::SampleAndHold { rate_hz: sample_rate_hz },
+                        record_every: 0,
+                        warm_up: 5.0,
+                        batch_duration: duration_s,
+                        seed,
+                    };
+                    let mut law = IdealSemiActive { damper: *damper, c1, c2, c_min };
+                    simulate(car, &profile, &mut law, &opts)?.rms()[3]
+                }
+            };
+            *r = value as f32;
+        }
+    }
+    Ok(RoadRmsTable { speeds: speeds.map(|v| v as f32), rms })
+}
+
+/// The controller settings for `car` around `schedule` (default tuning, tables designed here).
+///
+/// # Errors
+/// [`DesignError`] from the table designs.
+pub fn design_settings<const R: usize, const B: usize>(
+    car: &QuarterCar,
+    schedule: &Schedule<R, B>,
+    options: &DesignOptions,
+) -> Result<Settings<R, B>, DesignError> {
+    let roads = schedule_roads(schedule)?;
+    let nominal = match options.kalman_road {
+        Some(r) => r,
+        None => roads.get(R / 2).copied().unwrap_or(Road::concrete()),
+    };
+    let kalman = kalman_table(
+        car,
+        &nominal,
+        options.sample_rate_hz,
+        &options.kalman_speeds,
+        &options.kalman_noise,
+    )?;
+    let rms = road_rms_table(
+        car,
+        schedule,
+        &options.rms_speeds,
+        options.rms_prediction,
+        &options.damper,
+        options.c_min,
+        options.sample_rate_hz,
+    )?;
+    let mut settings = Settings::new(*schedule, kalman, rms);
+    settings.sample_rate_hz = options.sample_rate_hz as f32;
+    settings.damper = options.damper;
+    settings.c_min = options.c_min as f32;
+    settings.limits = semiactive_controller::SensorLimits::for_vehicle(
+        car.rattle_space() as f32,
+        options.sample_rate_hz as f32,
+    );
+    Ok(settings)
+}
+
+/// [`design_settings`], validated into a [`Config`].
+///
+/// # Errors
+/// As [`design_settings`], and [`DesignError::Config`] if the configuration is invalid.
+pub fn design_config<const R: usize, const B: usize>(
+    car: &QuarterCar,
+    schedule: &Schedule<R, B>,
+    options: &DesignOptions,
+) -> Result<Config<R, B>, DesignError> {
+    Ok(Config::new(&design_settings(car, schedule, options)?)?)
+}
+
+/// The controller in the simulation loop (use with [`ForceSampling::SampleAndHold`] at the
+/// configuration's rate): each call feeds it the measured relative displacement (true value
+/// plus `noise()` [m]) and the speed, with a timestamp advancing by one period, and applies the
+/// damper force the MR damper gives at the commanded current and the TRUE relative velocity.
+/// Reports the controller's [`Output`].
+pub struct ControllerLaw<const R: usize, const B: usize, N: FnMut() -> f64> {
+    /// The configuration.
+    pub config: Config<R, B>,
+    /// The controller's state.
+    pub state: State<B>,
+    /// Measurement noise source [m].
+    pub noise: N,
+    timestamp_us: u32,
+    period_us: u32,
+}
+
+impl<const R: usize, const B: usize, N: FnMut() -> f64> ControllerLaw<R, B, N> {
+    /// A controller at power-on with the noise source `noise`.
+    pub fn new(config: Config<R, B>, noise: N) -> Self {
+        let fs = config.settings().sample_rate_hz;
+        let period_us = (1.0e6 / fs).round() as u32;
+        Self { config, state: State::new(), noise, timestamp_us: 0, period_us }
+    }
+}
+
+impl<const R: usize, const B: usize, N: FnMut() -> f64> ForceLaw for ControllerLaw<R, B, N> {
+    type Report = Output;
+    fn force(&mut self, s: &SimState) -> (f64, Output) {
+        self.timestamp_us = self.timestamp_us.wrapping_add(self.period_us);
+        let m = Measurement {
+            rel_displacement: (s.car.rattle() + (self.noise)()) as f32,
+            speed: s.speed as f32,
+            timestamp_us: self.timestamp_us,
+        };
+        let out = self.config.step(&mut self.state, &m);
+        let damper = &self.config.settings().damper;
+        let f = damper.force(s.car.rel_velocity() as f32, out.current);
+        (f64::from(f), out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semiactive_controller::PaperSchedule;
+
+    #[test]
+    fn designs_a_valid_configuration() {
+        let car = QuarterCar::default();
+        let schedule = PaperSchedule::paper_table4();
+        let options = DesignOptions { rms_prediction: RmsPrediction::Linear, ..Default::default() };
+        let config = design_config(&car, &schedule, &options).unwrap();
+        let rms = config.settings().road_rms;
+        for row in rms.rms {
+            assert!(row[0] < row[1] && row[1] < row[2], "{row:?}");
+        }
+        let bad = DesignOptions { rms_speeds: [0.0; RMS_SPEED_NODES], ..options };
+        assert_eq!(
+            design_settings(&car, &schedule, &bad).unwrap_err(),
+            DesignError::InvalidSpeeds { field: "rms_speeds" }
+        );
+    }
+}
