@@ -114,14 +114,14 @@ impl Default for DesignOptions {
             rms_speeds: speeds,
             rms_prediction: RmsPrediction::SemiActive { duration_s: 120.0, seed: 2024 },
             damper: DefaultDamperMap::mr_default(),
-            c_min: 300.0,
+            c_min: 800.0,
         }
     }
 }
 
 fn check_speeds(field: &'static str, speeds: &[f64]) -> Result<(), DesignError> {
-    let ok = speeds.iter().all(|v| v.is_finite() && *v > 0.0)
-        && speeds.windows(2).all(|w| w[0] < w[1]);
+    let ok =
+        speeds.iter().all(|v| v.is_finite() && *v > 0.0) && speeds.windows(2).all(|w| w[0] < w[1]);
     if ok { Ok(()) } else { Err(DesignError::InvalidSpeeds { field }) }
 }
 

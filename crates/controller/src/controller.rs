@@ -3,9 +3,10 @@
 //! Each sample, from the measured relative displacement `zs - zu` [m] and speed [m/s]:
 //!
 //! 1. screen the sample ([`crate::fail_safe`]); in the fallback, command the fixed current;
-//! 2. estimate the relative velocity (filtered differentiator), the body velocity (steady-state
-//!    Kalman filter, corrected with this sample), the road class (windowed RMS against the
-//!    model's prediction) and the excitation band (filter-bank energies);
+//! 2. estimate the relative and body velocities (steady-state Kalman filter, corrected with this
+//!    sample; the filtered differentiator is the alternative relative-velocity source, see
+//!    [`RelVelocitySource`]), the road class (windowed RMS against the model's prediction) and
+//!    the excitation band (filter-bank energies of the relative velocity);
 //! 3. look up `(c1, c2)` for `(class, band)` in the schedule and rate-limit the change;
 //! 4. the semi-active force: eq. (6) with `c_min`, then eq. (7) limits from the damper map;
 //! 5. the coil current from the inverse damper map, and the PWM duty ratio;
@@ -101,6 +102,18 @@ pub struct Output {
     pub flags: Flags,
 }
 
+/// Which estimate of the relative velocity `zs' - zu'` the force law, the damper inverse and the
+/// band detector use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum RelVelocitySource {
+    /// The Kalman filter's `x1 - x3` (model-based; the default).
+    #[default]
+    Kalman,
+    /// The filtered differentiator of the measured relative displacement (model-free).
+    Differentiator,
+}
+
 /// Everything the controller needs, as plain values: a flat settings struct (one field per
 /// setting) from which [`Config::new`] derives and checks the filter coefficients.
 ///
@@ -116,10 +129,13 @@ pub struct Settings<const ROADS: usize, const BANDS: usize> {
     pub damper: DefaultDamperMap,
     /// The coil driver.
     pub driver: PwmDriver,
-    /// Eq. (6)'s least damping `c_min` [Ns/m] (default 300).
+    /// Eq. (6)'s least damping `c_min` [Ns/m] (default 800: the default damper map's off-state
+    /// viscous coefficient).
     pub c_min: f32,
     /// Low-pass corner of the relative-velocity differentiator [Hz] (default 50).
     pub velocity_cutoff_hz: f32,
+    /// Which relative-velocity estimate drives the force law (default: the Kalman filter's).
+    pub rel_velocity_source: RelVelocitySource,
     /// Kalman filter tabulated over speed.
     pub kalman: KalmanTable,
     /// Predicted RMS of the relative displacement per class and speed.
@@ -161,8 +177,9 @@ impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
             schedule,
             damper: DefaultDamperMap::mr_default(),
             driver: PwmDriver::DEFAULT,
-            c_min: 300.0,
+            c_min: 800.0,
             velocity_cutoff_hz: 50.0,
+            rel_velocity_source: RelVelocitySource::Kalman,
             kalman,
             road_rms,
             road_window_s: 2.0,
@@ -306,10 +323,14 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
     } else {
         let x = m.rel_displacement;
         let v = m.speed;
-        let v_rel = config.differentiator.update(&mut state.differentiator, x);
+        let v_diff = config.differentiator.update(&mut state.differentiator, x);
         let node = s.kalman.node(v);
         KalmanTable::correct(node, &mut state.kalman, x);
         let v_body = state.kalman.body_velocity();
+        let v_rel = match s.rel_velocity_source {
+            RelVelocitySource::Kalman => state.kalman.relative_velocity(),
+            RelVelocitySource::Differentiator => v_diff,
+        };
         if config.road.update(&mut state.road, x, v) {
             flags |= Flags::ROAD_CHANGED;
         }

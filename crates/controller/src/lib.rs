@@ -33,7 +33,9 @@ mod schedule_export;
 #[cfg(feature = "serde")]
 mod serde_array;
 
-pub use controller::{Config, Flags, Measurement, Output, Settings, State, step};
+pub use controller::{
+    Config, Flags, Measurement, Output, RelVelocitySource, Settings, State, step,
+};
 pub use damper::{DAMPER_CURRENTS, DAMPER_VELOCITIES, DamperMap, DefaultDamperMap, MrDamperModel};
 pub use error::ConfigError;
 pub use estimator::{KALMAN_NODES, KalmanNode, KalmanTable, RMS_SPEED_NODES, RoadRmsTable};

@@ -48,7 +48,11 @@ fn check(road: Road, speed: f64, c1: f64, c2: f64, seed: u64) {
             100.0 * rel,
             100.0 * se[l]
         );
-        assert!(se[l] < 0.012, "{}: standard error {se:?} too large for a fair test", OUTPUT_NAMES[l]);
+        assert!(
+            se[l] < 0.012,
+            "{}: standard error {se:?} too large for a fair test",
+            OUTPUT_NAMES[l]
+        );
         assert!(rel.abs() < 0.03, "{}: {rel}", OUTPUT_NAMES[l]);
     }
 }

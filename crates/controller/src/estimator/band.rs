@@ -1,11 +1,14 @@
 //! Excitation-band estimation: which band holds most of the signal's energy now.
 //!
-//! A bank of two cascaded biquads (fourth order) per band filters the estimated relative
-//! velocity: band 0 (`[0, f1)`) by a fourth-order Butterworth low-pass at `f1` (sections of
-//! quality 0.5412 and 1.3066), a middle band `[fj, fj+1)` by two unit-peak band-pass sections
-//! centred at `sqrt(fj fj+1)` with bandwidth `fj+1 - fj`, the last band (`[fB, inf)`) by a
-//! fourth-order Butterworth high-pass at `fB`. Fourth order keeps the leakage of the strong
-//! wheel-hop peak (near 10 Hz) into the neighbouring bands small. Each output is squared and averaged with a first-order
+//! A bank of fourth-order filters (two cascaded biquads each) splits the estimated relative
+//! velocity into the bands, designed so that every band passes a tone at its edges with power
+//! gain 1/4 (-6 dB) and inside with about 1, so that the two bands on either side of an edge
+//! share a tone there equally: band 0 (`[0, f1)`) is a fourth-order Linkwitz-Riley low-pass at
+//! `f1` (two second-order Butterworth sections), the last band (`[fB, inf)`) the Linkwitz-Riley
+//! high-pass at `fB`, and a middle band `[fj, fj+1)` two unit-peak band-pass sections centred at
+//! `sqrt(fj fj+1)` with bandwidth `fj+1 - fj` (each -3 dB at the edges). Fourth order keeps the
+//! leakage of the strong wheel-hop peak (near 10-11 Hz) into the neighbouring bands small. Each
+//! output is squared and averaged with a first-order
 //! window (`window_s`), weighted (`weights`, default 1), and the band with the largest energy is
 //! the "dominant frequency" band. A change is proposed only when the challenger's energy exceeds
 //! the incumbent's by the factor `1 + hysteresis`, and taken after the dwell time.
@@ -91,25 +94,22 @@ impl<const BANDS: usize> BandDetector<BANDS> {
         }
         check_increasing("schedule.band_lower_hz", band_lower_hz)?;
         let fs = sample_rate_hz;
-        // fourth-order Butterworth = two sections of these qualities
-        let (q1, q2) = (0.541_196_1, 1.306_563);
+        let q = core::f32::consts::FRAC_1_SQRT_2;
         let mut filters = [[Biquad::default(); 2]; BANDS];
         for (j, f) in filters.iter_mut().enumerate() {
             let lo = band_lower_hz.get(j).copied().unwrap_or(0.0);
             let hi = band_lower_hz.get(j + 1).copied();
-            *f = match (j, hi) {
+            let section = match (j, hi) {
                 // a single band: pass (almost) everything
-                (0, None) => {
-                    [Biquad::lowpass(0.45 * fs, q1, fs)?, Biquad::lowpass(0.45 * fs, q2, fs)?]
-                }
-                (0, Some(hi)) => [Biquad::lowpass(hi, q1, fs)?, Biquad::lowpass(hi, q2, fs)?],
-                (_, None) => [Biquad::highpass(lo, q1, fs)?, Biquad::highpass(lo, q2, fs)?],
+                (0, None) => Biquad::lowpass(0.45 * fs, q, fs)?,
+                (0, Some(hi)) => Biquad::lowpass(hi, q, fs)?,
+                (_, None) => Biquad::highpass(lo, q, fs)?,
                 (_, Some(hi)) => {
                     let centre = libm::sqrtf(lo * hi);
-                    let section = Biquad::bandpass(centre, centre / (hi - lo), fs)?;
-                    [section, section]
+                    Biquad::bandpass(centre, centre / (hi - lo), fs)?
                 }
             };
+            *f = [section, section];
         }
         for &w in weights {
             check_range("band_weights", w, f32::MIN_POSITIVE, 1.0e6)?;
