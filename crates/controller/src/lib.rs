@@ -7,7 +7,8 @@
 //! modified skyhook law `u = c1 (zs' - zu') + c2 zs'` in a [`Schedule`], clips the force to what
 //! the damper can give (eq. 6 and 7), and turns it into a coil current and a PWM duty ratio.
 //!
-//! - [`schedule`]: the `(road, band) -> (c1, c2)` table, with Rust/C export behind `std`;
+//! - [`schedule`]: the `(road, band) -> (c1, c2)` table, with Rust/C export behind `std` (also
+//!   for the Kalman and RMS tables, so that firmware can embed a whole design);
 //! - [`estimator`]: differentiator, Kalman update, road-class and band estimators, switching
 //!   with hysteresis and dwell, rate limiter;
 //! - [`force_law`]: eq. (6) and (7);
@@ -32,6 +33,8 @@ pub mod schedule;
 mod schedule_export;
 #[cfg(feature = "serde")]
 mod serde_array;
+#[cfg(feature = "std")]
+mod table_export;
 
 pub use controller::{
     Config, Flags, Measurement, Output, RelVelocitySource, Settings, State, step,

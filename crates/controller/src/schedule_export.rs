@@ -18,7 +18,7 @@ fn lit(x: f32) -> String {
 
 /// `Ok(())` if `name` is a non-empty ASCII identifier (letters, digits, `_`, not starting with a
 /// digit), valid in both Rust and C.
-fn check_identifier(field: &'static str, name: &str) -> Result<(), ConfigError> {
+pub(crate) fn check_identifier(field: &'static str, name: &str) -> Result<(), ConfigError> {
     let mut chars = name.chars();
     let ok = matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
@@ -27,7 +27,7 @@ fn check_identifier(field: &'static str, name: &str) -> Result<(), ConfigError> 
 
 /// `Ok(())` if `path` is a `::`-separated Rust path of identifiers (e.g. `semiactive_controller`
 /// or `crate::controller`).
-fn check_path(path: &str) -> Result<(), ConfigError> {
+pub(crate) fn check_path(path: &str) -> Result<(), ConfigError> {
     for part in path.split("::") {
         check_identifier("crate_path", part)?;
     }
