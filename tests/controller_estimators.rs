@@ -86,7 +86,8 @@ fn fail_safe_entry_and_exit_through_step() {
         assert!(!out.flags.contains(Flags::FAIL_SAFE), "{k}");
     }
     // each fault enters the fallback at once and reports its cause
-    let faults: [(fn(u32) -> Measurement, u16); 4] = [
+    type Fault = (fn(u32) -> Measurement, u16);
+    let faults: [Fault; 4] = [
         (|k| Measurement { rel_displacement: f32::NAN, ..sample(k) }, Flags::NON_FINITE),
         (|k| Measurement { speed: -5.0, ..sample(k) }, Flags::OUT_OF_RANGE),
         (|k| Measurement { rel_displacement: 1.0, ..sample(k) }, Flags::OUT_OF_RANGE),
