@@ -1,0 +1,84 @@
+//! A bare-metal image for `thumbv7em-none-eabihf` that runs the scheduled skyhook controller.
+//!
+//! It builds the configuration from the offline-designed tables in [`tables`] (generated from the
+//! quarter-car model by the root package's `tests/controller_firmware_tables.rs`), then loops:
+//! read the relative-displacement and speed "sensors" (volatile reads of fake memory-mapped
+//! registers, so nothing can be optimised away), call `step`, write the PWM duty and the status
+//! flags to fake output registers. It is never run; `build.sh` builds it and prints the footprint.
+#![no_std]
+#![no_main]
+
+use core::panic::PanicInfo;
+use core::ptr::{read_volatile, write_volatile};
+
+use semiactive_controller::{Config, Measurement, PaperSchedule, Settings, State};
+
+/// The embedded offline design (generated; see the file's header).
+#[rustfmt::skip]
+mod tables;
+
+/// Fake peripheral registers (an unused region of the Cortex-M peripheral space).
+const ADC_REL_DISPLACEMENT: *const i32 = 0x4001_0000 as *const i32;
+const SPEED_SENSOR: *const u32 = 0x4001_0004 as *const u32;
+const TIMER_US: *const u32 = 0x4001_0008 as *const u32;
+const PWM_DUTY: *mut u32 = 0x4001_0010 as *mut u32;
+const STATUS: *mut u32 = 0x4001_0014 as *mut u32;
+
+const _: () = assert!(core::mem::size_of::<State<4>>() <= 512);
+const _: () = assert!(core::mem::size_of::<Config<3, 4>>() <= 4096);
+
+/// The schedule embedded by the exporter (`Schedule::to_rust_source`).
+const SCHEDULE: PaperSchedule = tables::SCHEDULE;
+
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    // the controller has no panicking path; this only satisfies `no_std`
+    loop {
+        core::hint::spin_loop();
+    }
+}
+
+/// The reset handler: configuration, then the control loop.
+#[unsafe(no_mangle)]
+pub extern "C" fn Reset() -> ! {
+    let settings = Settings::new(SCHEDULE, tables::KALMAN, tables::ROAD_RMS);
+    let Ok(config) = Config::new(&settings) else {
+        // an invalid embedded design: signal it and stop (a real product would use the damper's
+        // fail-safe current in hardware)
+        // SAFETY: STATUS is a (fake) memory-mapped register, valid for a volatile write.
+        unsafe { write_volatile(STATUS, u32::MAX) };
+        loop {
+            core::hint::spin_loop();
+        }
+    };
+    let mut state = State::new();
+    loop {
+        // SAFETY: the sensor registers are (fake) memory-mapped registers, valid for volatile reads.
+        let (raw_x, raw_v, t) = unsafe {
+            (
+                read_volatile(ADC_REL_DISPLACEMENT),
+                read_volatile(SPEED_SENSOR),
+                read_volatile(TIMER_US),
+            )
+        };
+        let m = Measurement {
+            rel_displacement: raw_x as f32 * 1.0e-6, // um -> m
+            speed: raw_v as f32 * 0.01,              // cm/s -> m/s
+            timestamp_us: t,
+        };
+        let out = config.step(&mut state, &m);
+        // SAFETY: the output registers are (fake) memory-mapped registers, valid for volatile writes.
+        unsafe {
+            write_volatile(PWM_DUTY, (out.duty * 65_535.0) as u32);
+            write_volatile(
+                STATUS,
+                u32::from(out.flags.0) | (u32::from(out.road) << 16) | (u32::from(out.band) << 24),
+            );
+        }
+    }
+}
+
+/// The reset vector, placed right after the initial stack pointer by `link.x`.
+#[unsafe(link_section = ".vector_table.reset_vector")]
+#[unsafe(no_mangle)]
+pub static RESET_VECTOR: extern "C" fn() -> ! = Reset;
