@@ -22,7 +22,7 @@ use crate::estimator::{
     RateLimiter, RateLimiterState, RoadClassifier, RoadClassifierState, RoadRmsTable,
 };
 use crate::fail_safe::{FailSafeState, SensorLimits, fault};
-use crate::force_law::semi_active_force;
+use crate::force_law::semi_active_force_on;
 use crate::pwm::PwmDriver;
 use crate::schedule::{MAX_DAMPING, Schedule};
 
@@ -323,13 +323,14 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
     } else {
         let x = m.rel_displacement;
         let v = m.speed;
-        let v_diff = config.differentiator.update(&mut state.differentiator, x);
         let node = s.kalman.node(v);
         KalmanTable::correct(node, &mut state.kalman, x);
         let v_body = state.kalman.body_velocity();
         let v_rel = match s.rel_velocity_source {
             RelVelocitySource::Kalman => state.kalman.relative_velocity(),
-            RelVelocitySource::Differentiator => v_diff,
+            RelVelocitySource::Differentiator => {
+                config.differentiator.update(&mut state.differentiator, x)
+            }
         };
         if config.road.update(&mut state.road, x, v) {
             flags |= Flags::ROAD_CHANGED;
@@ -354,15 +355,16 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
             if l1 || l2 {
                 flags |= Flags::RATE_LIMITED;
             }
-            let cmd = semi_active_force(damper, c1, c2, s.c_min, v_rel, v_body);
+            let curve = damper.curve(v_rel);
+            let cmd = semi_active_force_on(&curve, c1, c2, s.c_min, v_rel, v_body);
             if cmd.passive_branch {
                 flags |= Flags::PASSIVE_BRANCH;
             }
             if cmd.clipped {
                 flags |= Flags::CLIPPED;
             }
-            let current = bounded(damper.current_for(cmd.force, v_rel), i_min, i_max);
-            let force = damper.force(v_rel, current);
+            let current = bounded(curve.current_for(cmd.force), i_min, i_max);
+            let force = curve.force(current);
             KalmanTable::predict(node, &mut state.kalman, force);
             let out = Output {
                 force,

@@ -177,83 +177,105 @@ impl<const NV: usize, const NI: usize> DamperMap<NV, NI> {
         self.currents.last().copied().unwrap_or(0.0)
     }
 
-    /// Force at `|v|` for every tabulated current, interpolated in velocity only.
-    fn column_forces(&self, speed: f32) -> [f32; NI] {
-        let (iv, t) = locate(&self.velocities, speed);
+    /// The force-current curve at the relative velocity `v` [m/s]: the table interpolated in
+    /// velocity once, so that the limits, the inverse and the force at a current all reuse it.
+    /// NaN gives the zero curve.
+    pub fn curve(&self, v: f32) -> ForceCurve<'_, NI> {
+        let (iv, t) = locate(&self.velocities, v.abs());
         let lo = self.forces.get(iv);
         let hi = self.forces.get(iv + 1).or(lo);
-        let mut out = [0.0; NI];
+        let mut magnitudes = [0.0; NI];
         if let (Some(lo), Some(hi)) = (lo, hi) {
-            for ((o, &a), &b) in out.iter_mut().zip(lo.iter()).zip(hi.iter()) {
+            for ((o, &a), &b) in magnitudes.iter_mut().zip(lo.iter()).zip(hi.iter()) {
                 *o = lerp(a, b, t);
             }
         }
-        out
+        let sign = if v > 0.0 {
+            1.0
+        } else if v < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        ForceCurve { currents: &self.currents, magnitudes, sign }
     }
 
     /// The damper force `F(v, I)` [N] by bilinear interpolation; odd in `v`. NaN input gives 0.
     pub fn force(&self, v: f32, current: f32) -> f32 {
-        let speed = libm::fabsf(v);
-        let (iv, tv) = locate(&self.velocities, speed);
-        let (ii, ti) = locate(&self.currents, current);
-        let at = |a: usize, b: usize| self.forces.get(a).and_then(|r| r.get(b)).copied();
-        let f00 = at(iv, ii).unwrap_or(0.0);
-        let f01 = at(iv, ii + 1).unwrap_or(f00);
-        let f10 = at(iv + 1, ii).unwrap_or(f00);
-        let f11 = at(iv + 1, ii + 1).unwrap_or(f10);
-        let f = lerp(lerp(f00, f01, ti), lerp(f10, f11, ti), tv);
-        if v < 0.0 {
-            -f
-        } else if v > 0.0 {
-            f
-        } else {
-            0.0
-        }
+        self.curve(v).force(current)
     }
 
     /// `Fd_min(v)`: the force at the smallest current [N] (eq. 7's lower limit in magnitude).
     pub fn min_force(&self, v: f32) -> f32 {
-        self.force(v, self.min_current())
+        self.curve(v).min_force()
     }
 
     /// `Fd_max(v)`: the force at the largest current [N] (eq. 7's upper limit in magnitude).
     pub fn max_force(&self, v: f32) -> f32 {
-        self.force(v, self.max_current())
+        self.curve(v).max_force()
     }
 
-    /// The coil current [A] that makes the damper give `force` [N] at relative velocity `v`:
-    /// the inverse of [`DamperMap::force`] in the current, which it is monotone in.
-    ///
-    /// Forces beyond what the damper can give at `v` saturate to the grid's extreme currents;
-    /// a force of the wrong sign (which a passive damper cannot give), `v = 0` or NaN input give
-    /// the smallest current. Where the map is flat in the current, the smallest current that
-    /// gives the force is returned.
+    /// The coil current [A] that makes the damper give `force` [N] at relative velocity `v`
+    /// (see [`ForceCurve::current_for`]).
     pub fn current_for(&self, force: f32, v: f32) -> f32 {
-        let i_min = self.min_current();
+        self.curve(v).current_for(force)
+    }
+}
+
+/// The damper's force against coil current at one relative velocity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForceCurve<'a, const NI: usize> {
+    currents: &'a [f32; NI],
+    magnitudes: [f32; NI],
+    sign: f32,
+}
+
+impl<const NI: usize> ForceCurve<'_, NI> {
+    /// The force [N] at `current` [A] (saturated to the grid), signed like the velocity.
+    pub fn force(&self, current: f32) -> f32 {
+        let (ii, t) = locate(self.currents, current);
+        let f0 = self.magnitudes.get(ii).copied().unwrap_or(0.0);
+        let f1 = self.magnitudes.get(ii + 1).copied().unwrap_or(f0);
+        self.sign * lerp(f0, f1, t)
+    }
+
+    /// The force at the smallest current [N].
+    pub fn min_force(&self) -> f32 {
+        self.sign * self.magnitudes.first().copied().unwrap_or(0.0)
+    }
+
+    /// The force at the largest current [N].
+    pub fn max_force(&self) -> f32 {
+        self.sign * self.magnitudes.last().copied().unwrap_or(0.0)
+    }
+
+    /// The coil current [A] that gives `force` [N]: the inverse of [`ForceCurve::force`], which
+    /// is monotone in the current.
+    ///
+    /// Forces beyond what the damper can give saturate to the grid's extreme currents; a force
+    /// of the wrong sign (which a passive damper cannot give), zero velocity or NaN give the
+    /// smallest current. Where the curve is flat, the smallest current that gives the force is
+    /// returned.
+    pub fn current_for(&self, force: f32) -> f32 {
+        let i_min = self.currents.first().copied().unwrap_or(0.0);
         // the force's component in the direction of motion
-        let target = if v > 0.0 {
-            force
-        } else if v < 0.0 {
-            -force
-        } else {
-            return i_min;
-        };
+        let target = self.sign * force;
         if target.is_nan() || target <= 0.0 {
             return i_min;
         }
-        let cols = self.column_forces(libm::fabsf(v));
-        let mut result = self.max_current();
+        let mut result = self.currents.last().copied().unwrap_or(0.0);
         let mut prev: Option<(f32, f32)> = None;
-        for (&f, &i) in cols.iter().zip(self.currents.iter()) {
-            if let Some((f_lo, i_lo)) = prev {
-                if target <= f {
-                    let span = f - f_lo;
-                    let t = if span > 0.0 { ((target - f_lo) / span).clamp(0.0, 1.0) } else { 0.0 };
-                    result = lerp(i_lo, i, t);
-                    break;
-                }
-            } else if target <= f {
-                result = i;
+        for (&f, &i) in self.magnitudes.iter().zip(self.currents.iter()) {
+            if target <= f {
+                result = match prev {
+                    Some((f_lo, i_lo)) => {
+                        let span = f - f_lo;
+                        let t =
+                            if span > 0.0 { ((target - f_lo) / span).clamp(0.0, 1.0) } else { 0.0 };
+                        lerp(i_lo, i, t)
+                    }
+                    None => i,
+                };
                 break;
             }
             prev = Some((f, i));

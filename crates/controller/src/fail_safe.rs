@@ -103,7 +103,7 @@ impl FailSafeState {
         let mut faults = 0;
         if !x.is_finite() || !speed.is_finite() {
             faults |= fault::NON_FINITE;
-        } else if libm::fabsf(x) > limits.max_rel_displacement
+        } else if x.abs() > limits.max_rel_displacement
             || speed < limits.min_speed
             || speed > limits.max_speed
         {

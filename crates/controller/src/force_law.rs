@@ -1,7 +1,7 @@
 //! The semi-active force law: the modified skyhook demand, clipped to what a passive damper can
 //! give (paper eq. 6), then limited to the damper's range at the present velocity (eq. 7).
 
-use crate::damper::DamperMap;
+use crate::damper::{DamperMap, ForceCurve};
 
 /// The force law's result.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,12 +40,25 @@ pub fn semi_active_force<const NV: usize, const NI: usize>(
     v_rel: f32,
     v_body: f32,
 ) -> ForceCommand {
+    semi_active_force_on(&damper.curve(v_rel), c1, c2, c_min, v_rel, v_body)
+}
+
+/// [`semi_active_force`] on the damper's force curve at `v_rel` (see [`DamperMap::curve`]), for
+/// callers that reuse the curve.
+pub fn semi_active_force_on<const NI: usize>(
+    curve: &ForceCurve<'_, NI>,
+    c1: f32,
+    c2: f32,
+    c_min: f32,
+    v_rel: f32,
+    v_body: f32,
+) -> ForceCommand {
     if !v_rel.is_finite() {
         return ForceCommand { force: 0.0, passive_branch: true, clipped: true };
     }
     let (u, passive_branch) = semi_active_demand(c1, c2, c_min, v_rel, v_body);
-    let f_min = damper.min_force(v_rel);
-    let f_max = damper.max_force(v_rel);
+    let f_min = curve.min_force();
+    let f_max = curve.max_force();
     let (lo, hi) = if f_min <= f_max { (f_min, f_max) } else { (f_max, f_min) };
     if !u.is_finite() {
         return ForceCommand { force: f_min, passive_branch, clipped: true };

@@ -39,11 +39,13 @@ mod table_export;
 pub use controller::{
     Config, Flags, Measurement, Output, RelVelocitySource, Settings, State, step,
 };
-pub use damper::{DAMPER_CURRENTS, DAMPER_VELOCITIES, DamperMap, DefaultDamperMap, MrDamperModel};
+pub use damper::{
+    DAMPER_CURRENTS, DAMPER_VELOCITIES, DamperMap, DefaultDamperMap, ForceCurve, MrDamperModel,
+};
 pub use error::ConfigError;
 pub use estimator::{KALMAN_NODES, KalmanNode, KalmanTable, RMS_SPEED_NODES, RoadRmsTable};
 pub use fail_safe::SensorLimits;
-pub use force_law::{ForceCommand, semi_active_demand, semi_active_force};
+pub use force_law::{ForceCommand, semi_active_demand, semi_active_force, semi_active_force_on};
 pub use pwm::PwmDriver;
 pub use schedule::{
     Cell, CellStatus, PAPER_BAND_LOWER_HZ, PAPER_BANDS, PAPER_ROADS, PaperSchedule, RoadInfo,

@@ -5,7 +5,9 @@
 
 use core::mem::size_of;
 
-use semiactive_controller::{Config, DefaultDamperMap, KalmanTable, PaperSchedule, Settings, State};
+use semiactive_controller::{
+    Config, DefaultDamperMap, KalmanTable, PaperSchedule, Settings, State,
+};
 
 #[test]
 fn footprint() {

@@ -1,7 +1,12 @@
 //! Second-order IIR sections (biquads) designed by the bilinear transform (R. Bristow-Johnson's
-//! "Audio EQ cookbook"), direct form I.
+//! "Audio EQ cookbook"), run in transposed direct form II (two state variables, good numerical
+//! behaviour in `f32`):
 //!
-//! `y[n] = b0 x[n] + b1 x[n-1] + b2 x[n-2] - a1 y[n-1] - a2 y[n-2]`.
+//! ```text
+//! y = b0 x + s1,   s1 <- b1 x - a1 y + s2,   s2 <- b2 x - a2 y
+//! ```
+//!
+//! which realises `y[n] = b0 x[n] + b1 x[n-1] + b2 x[n-2] - a1 y[n-1] - a2 y[n-2]`.
 
 use crate::error::{ConfigError, check_positive};
 
@@ -12,11 +17,10 @@ pub struct Biquad {
     a: [f32; 2],
 }
 
-/// The four delayed samples of a direct-form-I biquad.
+/// The two state variables of a transposed-direct-form-II biquad.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BiquadState {
-    x: [f32; 2],
-    y: [f32; 2],
+    s: [f32; 2],
 }
 
 /// `w0 = 2 pi f0 / fs`, `alpha = sin(w0) / (2 q)`, after checking `0 < f0 < fs / 2`, `q > 0`.
@@ -70,11 +74,9 @@ impl Biquad {
     pub fn update(&self, state: &mut BiquadState, x: f32) -> f32 {
         let [b0, b1, b2] = self.b;
         let [a1, a2] = self.a;
-        let [x1, x2] = state.x;
-        let [y1, y2] = state.y;
-        let y = b0 * x + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
-        state.x = [x, x1];
-        state.y = [y, y1];
+        let [s1, s2] = state.s;
+        let y = b0 * x + s1;
+        state.s = [b1 * x - a1 * y + s2, b2 * x - a2 * y];
         y
     }
 }

@@ -90,7 +90,7 @@ impl KalmanTable {
         let mut best = &self.nodes[0];
         let mut best_d = f32::INFINITY;
         for (&v, node) in self.speeds.iter().zip(self.nodes.iter()) {
-            let d = libm::fabsf(v - speed);
+            let d = (v - speed).abs();
             if d < best_d {
                 best_d = d;
                 best = node;

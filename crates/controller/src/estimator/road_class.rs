@@ -119,12 +119,17 @@ impl<const ROADS: usize> RoadClassifier<ROADS> {
         })
     }
 
-    /// Log of the predicted RMS of class `road` at `speed`, interpolated in speed.
-    fn predicted_log_rms(&self, speed: f32, road: usize) -> f32 {
+    /// Logs of the predicted RMS of every class at `speed`, interpolated in speed.
+    fn predicted_log_rms(&self, speed: f32) -> [f32; ROADS] {
         let (i, t) = locate(&self.speeds, speed);
-        let at = |k: usize| self.log_rms.get(k).and_then(|r| r.get(road)).copied();
-        let lo = at(i).unwrap_or(0.0);
-        lerp(lo, at(i + 1).unwrap_or(lo), t)
+        let mut out = [0.0; ROADS];
+        if let Some(lo) = self.log_rms.get(i) {
+            let hi = self.log_rms.get(i + 1).unwrap_or(lo);
+            for ((o, &a), &b) in out.iter_mut().zip(lo.iter()).zip(hi.iter()) {
+                *o = lerp(a, b, t);
+            }
+        }
+        out
     }
 
     /// Feeds one relative-displacement sample `x` [m] at speed `speed` [m/s] (both finite: the
@@ -147,8 +152,8 @@ impl<const ROADS: usize> RoadClassifier<ROADS> {
         let mut best = current;
         let mut best_d = f32::INFINITY;
         let mut current_d = f32::INFINITY;
-        for road in 0..ROADS {
-            let dist = libm::fabsf(measured - self.predicted_log_rms(speed, road));
+        for (road, &predicted) in self.predicted_log_rms(speed).iter().enumerate() {
+            let dist = (measured - predicted).abs();
             if dist < best_d {
                 best_d = dist;
                 best = road;
