@@ -4,11 +4,13 @@
 //! constant `mean_window_s`, against sensor offset and static-load drift) is squared and
 //! averaged by a first-order (exponential) window of time constant `window_s`:
 //! `m[n] = m[n-1] + alpha (x[n]^2 - m[n-1])`, `alpha = 1 - exp(-1 / (fs window_s))`.
-//! Its logarithm `L = ln(sqrt(m))` is compared with the log of the RMS the model predicts for
-//! each class at the present speed (a table over speed filled offline, interpolated linearly in
-//! speed), and the nearest class in log distance is proposed. A change is proposed only when the
+//! It is compared with the RMS `p_r` the model predicts for each class `r` at the present speed
+//! (a table over speed filled offline, interpolated linearly in speed), and the nearest class in
+//! log distance `|ln sqrt(m) - ln p_r|` is proposed. A change is proposed only when the
 //! challenger is nearer than the incumbent by `hysteresis` (in log units, 0.1 ~ 10 %), and taken
-//! after the dwell time (see [`super::Selector`]). Below `min_speed` the class is held.
+//! after the dwell time (see [`super::Selector`]). Below `min_speed` the class is held. No
+//! logarithm is taken online: with `rho_r = max(m / p_r^2, p_r^2 / m)` the log distance is
+//! `ln(rho_r) / 2`, so the test "nearer by `h`" is `rho_r exp(2 h) < rho_c`.
 //!
 //! Why the RMS of the relative displacement: it is what is measured (no estimator in between),
 //! its variance scales with the road's `sigma^2` and grows with `a v`, so the classes of the
@@ -37,10 +39,10 @@ pub struct RoadRmsTable<const ROADS: usize> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RoadClassifier<const ROADS: usize> {
     speeds: [f32; RMS_SPEED_NODES],
-    log_rms: [[f32; ROADS]; RMS_SPEED_NODES],
+    rms: [[f32; ROADS]; RMS_SPEED_NODES],
     alpha_mean: f32,
     alpha: f32,
-    hysteresis: f32,
+    hysteresis_factor: f32,
     dwell: u32,
     min_speed: f32,
 }
@@ -100,31 +102,30 @@ impl<const ROADS: usize> RoadClassifier<ROADS> {
         if table.speeds.first().is_some_and(|&v| v < 0.0) {
             return Err(ConfigError::OutOfRange { field: "road_rms.speeds" });
         }
-        let mut log_rms = [[0.0; ROADS]; RMS_SPEED_NODES];
-        for (lrow, row) in log_rms.iter_mut().zip(table.rms.iter()) {
-            for (l, &r) in lrow.iter_mut().zip(row.iter()) {
-                *l = libm::logf(check_range("road_rms.rms", r, f32::MIN_POSITIVE, 10.0)?);
-            }
+        for &r in table.rms.iter().flatten() {
+            check_range("road_rms.rms", r, 1.0e-9, 10.0)?;
         }
         let fs = check_positive("sample_rate_hz", sample_rate_hz)?;
         let dwell = check_range("road_dwell_s", dwell_s, 0.0, 3600.0)?;
         Ok(Self {
             speeds: table.speeds,
-            log_rms,
+            rms: table.rms,
             alpha_mean: ema_weight("road_mean_window_s", mean_window_s, fs)?,
             alpha: ema_weight("road_window_s", window_s, fs)?,
-            hysteresis: check_range("road_hysteresis", hysteresis, 0.0, 5.0)?,
+            hysteresis_factor: libm::expf(
+                2.0 * check_range("road_hysteresis", hysteresis, 0.0, 5.0)?,
+            ),
             dwell: (dwell * fs) as u32,
             min_speed: check_range("min_classify_speed", min_speed, 0.0, 1.0e3)?,
         })
     }
 
-    /// Logs of the predicted RMS of every class at `speed`, interpolated in speed.
-    fn predicted_log_rms(&self, speed: f32) -> [f32; ROADS] {
+    /// The predicted RMS of every class at `speed` [m], interpolated in speed.
+    fn predicted_rms(&self, speed: f32) -> [f32; ROADS] {
         let (i, t) = locate(&self.speeds, speed);
         let mut out = [0.0; ROADS];
-        if let Some(lo) = self.log_rms.get(i) {
-            let hi = self.log_rms.get(i + 1).unwrap_or(lo);
+        if let Some(lo) = self.rms.get(i) {
+            let hi = self.rms.get(i + 1).unwrap_or(lo);
             for ((o, &a), &b) in out.iter_mut().zip(lo.iter()).zip(hi.iter()) {
                 *o = lerp(a, b, t);
             }
@@ -147,23 +148,28 @@ impl<const ROADS: usize> RoadClassifier<ROADS> {
         if too_slow || state.mean_square.is_nan() || state.mean_square <= 0.0 {
             return false;
         }
-        let measured = 0.5 * libm::logf(state.mean_square);
+        let m = state.mean_square;
         let current = usize::from(state.selector.current());
         let mut best = current;
-        let mut best_d = f32::INFINITY;
-        let mut current_d = f32::INFINITY;
-        for (road, &predicted) in self.predicted_log_rms(speed).iter().enumerate() {
-            let dist = (measured - predicted).abs();
-            if dist < best_d {
-                best_d = dist;
+        let mut best_rho = f32::INFINITY;
+        let mut current_rho = f32::INFINITY;
+        for (road, &p) in self.predicted_rms(speed).iter().enumerate() {
+            let p2 = p * p;
+            // >= 1: exp of twice the log distance between the measured and the predicted RMS
+            let rho = if m > p2 { m / p2 } else { p2 / m };
+            if rho < best_rho {
+                best_rho = rho;
                 best = road;
             }
             if road == current {
-                current_d = dist;
+                current_rho = rho;
             }
         }
-        let proposal =
-            if best != current && best_d + self.hysteresis < current_d { best } else { current };
+        let proposal = if best != current && best_rho * self.hysteresis_factor < current_rho {
+            best
+        } else {
+            current
+        };
         state.selector.update(u8::try_from(proposal).unwrap_or(0), self.dwell)
     }
 }
