@@ -4,6 +4,7 @@
 # LOUDLY and instead builds the controller with `--no-default-features` (no_std) on the host.
 #
 # Usage: firmware/build.sh   (from anywhere; CI calls it)
+#        FIRMWARE_FORCE_HOST_FALLBACK=1 firmware/build.sh   (exercise the fallback path)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -13,12 +14,12 @@ have_target() {
     rustup target list --installed 2>/dev/null | grep -qx "$target"
 }
 
-if ! have_target; then
+if [[ "${FIRMWARE_FORCE_HOST_FALLBACK:-}" != 1 ]] && ! have_target; then
     echo "firmware: installing the $target target (rustup target add $target)"
     rustup target add "$target" >/dev/null 2>&1 || true
 fi
 
-if ! have_target; then
+if [[ "${FIRMWARE_FORCE_HOST_FALLBACK:-}" == 1 ]] || ! have_target; then
     cat >&2 <<MSG
 ################################################################################
 #  WARNING: the Rust target $target is NOT installed and could not be added.
@@ -59,5 +60,10 @@ else
     echo "firmware: no size tool (llvm-size, size) can read the ELF; footprint not printed" >&2
 fi
 
-# The controller's configuration and state live on the stack of the reset handler; their sizes:
+# The controller's configuration and state live on the stack of the reset handler: its frame
+if command -v llvm-objdump >/dev/null 2>&1; then
+    frame=$({ llvm-objdump -d --no-show-raw-insn "$elf" || true; } | awk '/<Reset>:/ { f = 1 } f && /sub(\.w)?[ \t]+sp, (sp, )?#/ { gsub("#", "", $NF); total += $NF; n++ } n >= 2 { print total; exit }')
+    echo "firmware: reset handler stack frame ${frame:-?} bytes (Settings + Config + State + locals)"
+fi
+# and the types' sizes:
 (cd "$root" && cargo test -q -p semiactive-controller --test footprint -- --nocapture 2>/dev/null | grep '^size_of') || true
