@@ -22,7 +22,8 @@ fi
 if [[ "${FIRMWARE_FORCE_HOST_FALLBACK:-}" == 1 ]] || ! have_target; then
     cat >&2 <<MSG
 ################################################################################
-#  WARNING: the Rust target $target is NOT installed and could not be added.
+#  WARNING: the Rust target $target is NOT installed and could not be added
+#  (or FIRMWARE_FORCE_HOST_FALLBACK=1 was set).
 #  The firmware image was NOT built and no footprint is measured.
 #  Falling back to proving that the controller compiles without std on the host:
 #      cargo build -p semiactive-controller --no-default-features
