@@ -16,7 +16,7 @@
 
 use semiactive_quartercar::observer::{OUTPUT_NAMES, stationary_variances};
 use semiactive_quartercar::simulation::{LinearDamper, RoadProfile, SimulationOptions, simulate};
-use semiactive_quartercar::{QuarterCar, Road};
+use semiactive_quartercar::{Band, Damping, Output, QuarterCar, Road, variances};
 
 fn check(road: Road, speed: f64, c1: f64, c2: f64, seed: u64) {
     let car = QuarterCar::default();
@@ -33,7 +33,20 @@ fn check(road: Road, speed: f64, c1: f64, c2: f64, seed: u64) {
     let mut law = LinearDamper { c1, c2 };
     let result = simulate(&car, &profile, &mut law, &opts).unwrap();
     assert_eq!(result.batch_mean_square.len(), 100);
-    let analytic = stationary_variances(&car, &road, speed, c1, c2).unwrap();
+    let lyapunov = stationary_variances(&car, &road, speed, c1, c2).unwrap();
+    let closed = variances(&car, &road, speed, Damping::new(c1, c2).unwrap(), Band::FULL).unwrap();
+    let analytic: Vec<f64> = Output::ALL.iter().map(|&o| closed[o]).collect();
+    for l in 0..6 {
+        let rel = (analytic[l] / lyapunov[l] - 1.0).abs();
+        assert!(
+            rel < 1e-8,
+            "{}: closed form {} vs Lyapunov {}",
+            OUTPUT_NAMES[l],
+            analytic[l],
+            lyapunov[l]
+        );
+        assert_eq!(Output::ALL[l].name(), OUTPUT_NAMES[l]);
+    }
     let rms = result.rms();
     let se = result.rms_relative_error();
     for l in 0..6 {
