@@ -6,3 +6,4 @@
 //! - `damping`: the paper's problem, per road and frequency band, and the damping schedule.
 
 pub mod sqp;
+pub mod damping;

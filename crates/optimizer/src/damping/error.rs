@@ -1,0 +1,43 @@
+//! Errors of the damping optimisation: bad input only (the outcome of a solve is a status).
+
+use semiactive_quartercar::ModelError;
+use thiserror::Error;
+
+use crate::sqp::SettingsError;
+
+/// Invalid input to the damping optimisation.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DampingError {
+    /// A setting is out of its range; the message names it.
+    #[error("invalid damping setting `{field}` = {value}: {reason}")]
+    InvalidSetting {
+        /// The setting's name.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// The SQP settings are invalid.
+    #[error(transparent)]
+    Sqp(#[from] SettingsError),
+    /// The vehicle, road, speed or band is invalid.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// An unknown name for a constraint or an objective.
+    #[error("unknown {kind} {name:?}; expected one of {expected}")]
+    UnknownName {
+        /// What kind of name it was.
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The accepted names.
+        expected: &'static str,
+    },
+    /// A schedule has no roads or no bands, or a table does not fit a fixed-size schedule.
+    #[error("invalid schedule shape: {0}")]
+    Shape(String),
+    /// The solver rejected the problem as posed (a bug in the problem's set-up if it happens).
+    #[error("the SQP solver rejected the damping problem: {0}")]
+    Solver(String),
+}

@@ -1,0 +1,292 @@
+//! The nonlinear program of one (vehicle, road, speed, band): minimise a band variance over
+//! `(c1, c2)` in the box `[0, c_max]^2` under the paper's constraints (23)-(26).
+//!
+//! The SQP works in scaled variables `x = c / c_max` in `[0, 1]^2`, on the objective divided by
+//! its value at the centre of the box, and on constraints normalised by their limits, so that
+//! every quantity it sees is of order one. One evaluation of the quarter-car model (the six
+//! variances with exact gradients over the objective band, plus the full band when the constraint
+//! RMS values are full-band) gives the objective, the constraints and all their derivatives.
+
+use core::convert::Infallible;
+
+use nalgebra::{DMatrix, DVector};
+use semiactive_quartercar::{Band, Damping, ModelError, Output, QuarterCar, RandomResponse, Road, VarianceGradient};
+
+use super::constraint::DampingConstraint;
+use super::error::DampingError;
+use super::settings::{BandPolicy, DampingSettings, RmsScope};
+use crate::sqp::{
+    Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient, NonlinearProgram, Objective,
+    ProblemSize,
+};
+
+/// The physical quantities of the problem at one `(c1, c2)`, with their gradients `d/dc1`,
+/// `d/dc2`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measurement {
+    /// Variance of the objective output over the band.
+    pub objective: VarianceGradient,
+    /// RMS damper force `F = c1 RMS(zs' - zu') + c2 RMS(zs')` [N] (constraints (23), (24)).
+    pub rms_force: VarianceGradient,
+    /// `RMS(zs - zu)` [m] (constraint (25)).
+    pub rms_rattle_space: VarianceGradient,
+    /// `RMS(zu - zr)` [m] (constraint (26)).
+    pub rms_tyre_deflection: VarianceGradient,
+}
+
+/// The damping problem of one band.
+#[derive(Debug, Clone)]
+pub struct BandProblem {
+    car: QuarterCar,
+    road: Road,
+    speed: f64,
+    policy: BandPolicy,
+    scope: RmsScope,
+    fd_max: f64,
+    fd_min: f64,
+    c_max: f64,
+    /// The constraints in force (the policy's, minus the force limits switched off).
+    active: Vec<DampingConstraint>,
+    objective_scale: f64,
+}
+
+impl BandProblem {
+    /// The problem for `car` on `road` in the band of `policy`, with `settings`.
+    ///
+    /// # Errors
+    /// [`DampingError`] for invalid settings or model input.
+    pub fn new(car: &QuarterCar, road: &Road, policy: BandPolicy, settings: &DampingSettings) -> Result<Self, DampingError> {
+        settings.validate()?;
+        let active = policy
+            .constraints
+            .iter()
+            .filter(|c| match c {
+                DampingConstraint::ForceMax => settings.fd_max.is_finite(),
+                DampingConstraint::ForceMin => settings.fd_min > 0.0,
+                _ => true,
+            })
+            .collect();
+        let mut p = Self {
+            car: *car,
+            road: *road,
+            speed: settings.speed,
+            policy,
+            scope: settings.constraint_rms,
+            fd_max: settings.fd_max,
+            fd_min: settings.fd_min,
+            c_max: settings.c_max,
+            active,
+            objective_scale: 1.0,
+        };
+        let centre = 0.5 * settings.c_max;
+        let reference = p.measure(centre, centre)?.objective.value;
+        if !(reference.is_finite() && reference > 0.0) {
+            return Err(DampingError::Solver(format!("objective scale {reference} at the box centre")));
+        }
+        p.objective_scale = reference;
+        Ok(p)
+    }
+
+    /// The road.
+    pub fn road(&self) -> &Road {
+        &self.road
+    }
+
+    /// The band policy.
+    pub fn policy(&self) -> BandPolicy {
+        self.policy
+    }
+
+    /// The constraints in force, in the paper's order.
+    pub fn active_constraints(&self) -> &[DampingConstraint] {
+        &self.active
+    }
+
+    /// Upper bound of the coefficients [Ns/m].
+    pub fn c_max(&self) -> f64 {
+        self.c_max
+    }
+
+    /// The limit of a constraint in its own unit (N or m).
+    pub fn limit(&self, c: DampingConstraint) -> f64 {
+        match c {
+            DampingConstraint::ForceMax => self.fd_max,
+            DampingConstraint::ForceMin => self.fd_min,
+            DampingConstraint::RattleSpace => self.car.rattle_space(),
+            DampingConstraint::TyreDeflection => self.car.static_tyre_deflection(),
+        }
+    }
+
+    /// The constrained quantity of `c` (RMS force, rattle space or tyre deflection) in `m`.
+    pub fn quantity(m: &Measurement, c: DampingConstraint) -> VarianceGradient {
+        match c {
+            DampingConstraint::ForceMax | DampingConstraint::ForceMin => m.rms_force,
+            DampingConstraint::RattleSpace => m.rms_rattle_space,
+            DampingConstraint::TyreDeflection => m.rms_tyre_deflection,
+        }
+    }
+
+    /// The normalised margin `g >= 0` of constraint `c` and its gradient with respect to
+    /// `(c1, c2)`: `1 - q / limit` for the upper limits, `q / Fd_min - 1` for (24).
+    pub fn margin(&self, m: &Measurement, c: DampingConstraint) -> (f64, [f64; 2]) {
+        let q = Self::quantity(m, c);
+        let limit = self.limit(c);
+        let sign = if c == DampingConstraint::ForceMin { 1.0 } else { -1.0 };
+        let value = if c == DampingConstraint::ForceMin { q.value / limit - 1.0 } else { 1.0 - q.value / limit };
+        (value, [sign * q.d_c1 / limit, sign * q.d_c2 / limit])
+    }
+
+    /// The model quantities at `(c1, c2)` [Ns/m].
+    ///
+    /// # Errors
+    /// [`ModelError`] for `c1 = c2 = 0` or negative coefficients.
+    pub fn measure(&self, c1: f64, c2: f64) -> Result<Measurement, ModelError> {
+        let r = RandomResponse::new(&self.car, &self.road, self.speed, Damping::new(c1, c2)?)?;
+        let band = r.variance_gradients(self.policy.band);
+        let constraint_band = match self.scope {
+            RmsScope::Band => band,
+            RmsScope::FullBand if self.policy.band.is_full() => band,
+            RmsScope::FullBand => r.variance_gradients(Band::FULL),
+        };
+        let v = constraint_band[Output::RelVelocity].rms();
+        let s = constraint_band[Output::SprungVelocity].rms();
+        let rms_force = VarianceGradient {
+            value: c1 * v.value + c2 * s.value,
+            d_c1: v.value + c1 * v.d_c1 + c2 * s.d_c1,
+            d_c2: c1 * v.d_c2 + s.value + c2 * s.d_c2,
+        };
+        Ok(Measurement {
+            objective: band[self.policy.objective],
+            rms_force,
+            rms_rattle_space: constraint_band[Output::RattleSpace].rms(),
+            rms_tyre_deflection: constraint_band[Output::TyreDeflection].rms(),
+        })
+    }
+
+    /// The scaled objective `f = variance / scale` at scaled `x` and its gradient in `x`.
+    fn scaled(&self, m: &Measurement) -> (f64, [f64; 2]) {
+        let k = self.c_max / self.objective_scale;
+        (m.objective.value / self.objective_scale, [m.objective.d_c1 * k, m.objective.d_c2 * k])
+    }
+
+    fn coefficients(&self, x: &DVector<f64>) -> (f64, f64) {
+        (x[0] * self.c_max, x[1] * self.c_max)
+    }
+
+    /// Writes everything at scaled `x`; NaN where the model is undefined (`c1 = c2 = 0`), which
+    /// makes the line search back off.
+    fn fill(&self, x: &DVector<f64>, out: &mut Evaluation) {
+        let (c1, c2) = self.coefficients(x);
+        match self.measure(c1, c2) {
+            Ok(m) => {
+                let (f, g) = self.scaled(&m);
+                out.objective = f;
+                out.gradient[0] = g[0];
+                out.gradient[1] = g[1];
+                for (i, &c) in self.active.iter().enumerate() {
+                    let (value, grad) = self.margin(&m, c);
+                    out.inequalities[i] = value;
+                    out.inequality_jacobian[(i, 0)] = grad[0] * self.c_max;
+                    out.inequality_jacobian[(i, 1)] = grad[1] * self.c_max;
+                }
+            }
+            Err(_) => {
+                out.objective = f64::NAN;
+                out.gradient.fill(f64::NAN);
+                out.inequalities.fill(f64::NAN);
+                out.inequality_jacobian.fill(f64::NAN);
+            }
+        }
+    }
+
+    fn evaluation_at(&self, x: &DVector<f64>) -> Evaluation {
+        let mut e = Evaluation::zeros(2, self.active.len(), 0);
+        self.fill(x, &mut e);
+        e
+    }
+}
+
+impl ProblemSize for BandProblem {
+    type Error = Infallible;
+    fn num_variables(&self) -> usize {
+        2
+    }
+    fn num_inequalities(&self) -> usize {
+        self.active.len()
+    }
+}
+
+impl Objective for BandProblem {
+    fn objective(&self, x: &DVector<f64>) -> Result<f64, Infallible> {
+        Ok(self.evaluation_at(x).objective)
+    }
+}
+
+impl Gradient for BandProblem {
+    fn gradient(&self, x: &DVector<f64>, gradient: &mut DVector<f64>) -> Result<(), Infallible> {
+        gradient.copy_from(&self.evaluation_at(x).gradient);
+        Ok(())
+    }
+}
+
+impl Constraints for BandProblem {
+    fn inequalities(&self, x: &DVector<f64>, values: &mut DVector<f64>) -> Result<(), Infallible> {
+        values.copy_from(&self.evaluation_at(x).inequalities);
+        Ok(())
+    }
+}
+
+impl ConstraintJacobian for BandProblem {
+    fn inequality_jacobian(&self, x: &DVector<f64>, jacobian: &mut DMatrix<f64>) -> Result<(), Infallible> {
+        jacobian.copy_from(&self.evaluation_at(x).inequality_jacobian);
+        Ok(())
+    }
+}
+
+impl Bounds for BandProblem {
+    fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
+        lower.fill(0.0);
+        upper.fill(1.0);
+    }
+}
+
+impl NonlinearProgram for BandProblem {
+    /// One model evaluation for everything (values and derivatives come together).
+    fn evaluate(&self, x: &DVector<f64>, _request: EvaluationRequest, out: &mut Evaluation) -> Result<(), Infallible> {
+        self.fill(x, out);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::damping::constraint::ConstraintSet;
+
+    #[test]
+    fn derivatives_of_the_scaled_problem_match_differences() {
+        let settings = DampingSettings::default();
+        let policy = BandPolicy { constraints: ConstraintSet::ALL, ..BandPolicy::PAPER[1] };
+        let p = BandProblem::new(&QuarterCar::default(), &Road::rough(), policy, &settings).unwrap();
+        let x = DVector::from_vec(vec![0.3, 0.6]);
+        let e = p.evaluation_at(&x);
+        let h = 1e-6;
+        for j in 0..2 {
+            let mut xp = x.clone();
+            let mut xm = x.clone();
+            xp[j] += h;
+            xm[j] -= h;
+            let (ep, em) = (p.evaluation_at(&xp), p.evaluation_at(&xm));
+            let fd = (ep.objective - em.objective) / (2.0 * h);
+            assert!((fd - e.gradient[j]).abs() < 1e-6 * (1.0 + fd.abs()), "objective d/dx{j}: {fd} vs {}", e.gradient[j]);
+            for i in 0..p.active.len() {
+                let fd = (ep.inequalities[i] - em.inequalities[i]) / (2.0 * h);
+                let an = e.inequality_jacobian[(i, j)];
+                assert!((fd - an).abs() < 1e-6 * (1.0 + fd.abs()), "{:?} d/dx{j}: {fd} vs {an}", p.active[i]);
+            }
+        }
+        // undamped point is NaN, not a panic
+        let zero = p.evaluation_at(&DVector::from_vec(vec![0.0, 0.0]));
+        assert!(zero.objective.is_nan());
+    }
+}

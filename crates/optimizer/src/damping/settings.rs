@@ -1,0 +1,135 @@
+//! Settings of the damping optimisation: every choice the paper leaves open, with a default.
+
+use serde::{Deserialize, Serialize};
+
+use semiactive_quartercar::{Band, Output};
+
+use super::constraint::ConstraintSet;
+use super::error::DampingError;
+use crate::sqp::SqpSettings;
+
+/// Over which frequencies the RMS values of the constraints (23)-(26) are taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RmsScope {
+    /// The band being optimised (the default): with the road exciting the car in this band, the
+    /// damper force, suspension travel and tyre deflection stay within limits.
+    #[default]
+    Band,
+    /// The whole frequency axis, whatever the band of the objective.
+    #[serde(rename = "full")]
+    FullBand,
+}
+
+/// What is optimised in one band: the objective output and the constraints that apply.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BandPolicy {
+    /// The excitation band [Hz].
+    pub band: Band,
+    /// The output whose variance over the band is minimised.
+    pub objective: Output,
+    /// The constraints that apply in this band.
+    pub constraints: ConstraintSet,
+}
+
+impl BandPolicy {
+    /// The paper's four bands (section 4): body motion 0-4 Hz (`sprung_accel`, constraints (23),
+    /// (24)); ride comfort 4-8 Hz (`sprung_accel`, (23)-(26)); road holding 8-12 Hz
+    /// (`dynamic_load`, (23)-(26)); noise and harshness 12+ Hz (`sprung_accel`, (23)-(26)).
+    pub const PAPER: [BandPolicy; 4] = [
+        BandPolicy { band: Band::PAPER[0], objective: Output::SprungAccel, constraints: ConstraintSet::FORCES },
+        BandPolicy { band: Band::PAPER[1], objective: Output::SprungAccel, constraints: ConstraintSet::ALL },
+        BandPolicy { band: Band::PAPER[2], objective: Output::DynamicLoad, constraints: ConstraintSet::ALL },
+        BandPolicy { band: Band::PAPER[3], objective: Output::SprungAccel, constraints: ConstraintSet::ALL },
+    ];
+
+    /// The paper's policy for the band whose edges match `band`, or the comfort objective with
+    /// all four constraints for any other band.
+    pub fn paper_for(band: Band) -> Self {
+        Self::PAPER.into_iter().find(|p| p.band == band).unwrap_or(BandPolicy {
+            band,
+            objective: Output::SprungAccel,
+            constraints: ConstraintSet::ALL,
+        })
+    }
+}
+
+/// Settings of one band optimisation (and of a whole schedule). See each field for its default.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DampingSettings {
+    /// Vehicle speed `v` [m/s]. The paper does not state it; default 20 m/s (72 km/h), a
+    /// typical rural-road speed.
+    pub speed: f64,
+    /// Largest RMS force the damper can give, `Fd_max` [N] (constraint (23)); `f64::INFINITY`
+    /// switches (23) off. Default 2000 N: an MR damper of a passenger car gives 2-4 kN at its
+    /// highest current and 0.5-1 m/s (Figure 2 of the paper shows such a map without numbers);
+    /// the RMS force is well below the peak.
+    pub fd_max: f64,
+    /// Smallest RMS force the damper gives, `Fd_min` [N] (constraint (24)); `0` switches (24)
+    /// off. Default 100 N: the off-state (zero current) force of such a damper at the RMS relative
+    /// velocities of these roads (0.01-0.1 m/s).
+    pub fd_min: f64,
+    /// Upper bound of both coefficients [Ns/m]; the lower bound is 0. Default 4000 Ns/m (where
+    /// the paper's Table 4 stops).
+    pub c_max: f64,
+    /// Whether the constraint RMS values are band-limited (default) or full-band.
+    pub constraint_rms: RmsScope,
+    /// Grid points per axis of the deterministic seeding grid over the box (>= 2). Default 7.
+    pub seed_grid: usize,
+    /// Number of SQP starts, taken from the best, most spread points of the seeding grid (>= 1).
+    /// Default 3.
+    pub starts: usize,
+    /// Settings of the SQP solver. Default: [`SqpSettings::default`] with
+    /// `derivatives_with_values = true` (one model evaluation yields both).
+    #[serde(skip)]
+    pub sqp: SqpSettings,
+}
+
+impl Default for DampingSettings {
+    fn default() -> Self {
+        Self {
+            speed: 20.0,
+            fd_max: 2000.0,
+            fd_min: 100.0,
+            c_max: 4000.0,
+            constraint_rms: RmsScope::Band,
+            seed_grid: 7,
+            starts: 3,
+            sqp: SqpSettings { derivatives_with_values: true, ..SqpSettings::default() },
+        }
+    }
+}
+
+impl DampingSettings {
+    /// Checks every field; the error names the first bad one.
+    ///
+    /// # Errors
+    /// [`DampingError::InvalidSetting`] or [`DampingError::Sqp`].
+    pub fn validate(&self) -> Result<(), DampingError> {
+        let bad = |field, value, reason| Err(DampingError::InvalidSetting { field, value, reason });
+        if !(self.speed.is_finite() && self.speed > 0.0) {
+            return bad("speed", self.speed, "must be finite and > 0 m/s");
+        }
+        if !(self.c_max.is_finite() && self.c_max > 0.0) {
+            return bad("c_max", self.c_max, "must be finite and > 0 Ns/m");
+        }
+        if self.fd_max.is_nan() || self.fd_max <= 0.0 {
+            return bad("fd_max", self.fd_max, "must be > 0 N (infinity switches it off)");
+        }
+        if !(self.fd_min.is_finite() && self.fd_min >= 0.0) {
+            return bad("fd_min", self.fd_min, "must be finite and >= 0 N (0 switches it off)");
+        }
+        if self.fd_min >= self.fd_max {
+            return bad("fd_min", self.fd_min, "must be below fd_max");
+        }
+        if self.seed_grid < 2 {
+            return bad("seed_grid", self.seed_grid as f64, "must be >= 2");
+        }
+        if self.starts < 1 {
+            return bad("starts", self.starts as f64, "must be >= 1");
+        }
+        self.sqp.validate()?;
+        Ok(())
+    }
+}
