@@ -1,21 +1,33 @@
 //! Closed loop: the no_std controller at 1 kHz drives the MR damper of the simulated quarter car
-//! on a road going asphalt -> concrete -> rough, with speed changes and periodic road features.
+//! on a road going asphalt -> concrete -> rough, with speed changes and periodic road features
+//! (210 s; the MR damper gives the force of its map at the commanded current and the TRUE
+//! relative velocity; the sensor has 0.1 mm white noise).
 //!
-//! What it checks:
+//! What it checks, for two schedules:
 //! - the road-class estimate is right most of the time (confusion matrix against the segment's
-//!   class, transitions excluded);
-//! - the band estimate is right most of the time (confusion matrix against the band holding the
-//!   most energy of the TRUE relative velocity, from the same filter bank run forward and backward
-//!   (zero phase) over the noise-free signal and a centred 1 s average);
-//! - the scheduled controller beats a passive damper on RMS sprung acceleration and RMS dynamic
-//!   load over the whole run (same road, same seed).
+//!   class, the first 8 s after a class change excluded): asserted above 85 %;
+//! - the band estimate is right most of the time: against the controller's own band detector run
+//!   on the TRUE noise-free relative velocity (isolates the estimation; asserted above 75 %), and
+//!   against the band holding most energy over the last second where it clearly dominates (at
+//!   least twice the runner-up; asserted above 60 %); the confusion against that periodogram at
+//!   all times is printed too (a random road has no stable dominant band);
+//! - the scheduled controller beats a passive 1500 Ns/m damper on RMS sprung acceleration and
+//!   RMS dynamic load over the whole run (same road, same seed); 1000 and 2500 Ns/m are printed.
 //!
-//! Schedule: the paper's Table 4 as a stand-in (the damping optimiser does not exist yet). When it
-//! lands, this test should take the optimised schedule for the paper's car and roads instead.
+//! Measured (release and debug give the same figures): Table 4: class 92.2 %, band 85.4 % /
+//! 73.1 %, sprung acceleration -9.9 %, dynamic load -4.1 % against 1500 Ns/m (-15.9 % / -15.5 %
+//! against 1000, -12.8 % / +4.4 % against 2500). Grid search: class 96.6 %, band 80.2 % / 64.9 %,
+//! -10.1 % / -4.8 % (-16.0 % / -16.1 %, -12.9 % / +3.6 %).
+//!
+//! Schedules: the paper's Table 4, and a coarse grid search on the closed-form band variances
+//! (`controller_design::grid_search_schedule`), both stand-ins: when the damping optimiser lands,
+//! the second test should take its schedule for the paper's car and roads instead.
 
 use semiactive::controller::estimator::{BandDetector, BandDetectorState};
-use semiactive::controller::{Flags, Output, PaperSchedule};
-use semiactive::controller_design::{ControllerLaw, DesignOptions, design_config};
+use semiactive::controller::{DefaultDamperMap, Flags, Output, PaperSchedule};
+use semiactive::controller_design::{
+    ControllerLaw, DesignOptions, GridSearch, design_config, grid_search_schedule,
+};
 use semiactive::quartercar::simulation::{
     ForceSampling, LinearDamper, RoadProfile, RoadSegment, SimulationOptions, simulate,
 };
@@ -110,10 +122,15 @@ fn accuracy(m: &[[usize; 4]; 4]) -> f64 {
     (0..4).map(|i| m[i][i]).sum::<usize>() as f64 / total.max(1) as f64
 }
 
-#[test]
-fn scheduled_controller_on_a_changing_road() {
+/// Runs the closed loop with `schedule` and checks the claims (see the module documentation).
+fn closed_loop(schedule: PaperSchedule, label: &str) {
     let car = QuarterCar::default();
-    let schedule = PaperSchedule::paper_table4();
+    println!("schedule ({label}):");
+    for row in &schedule.cells {
+        let cells: Vec<String> =
+            row.iter().map(|c| format!("({:.0}, {:.0})", c.c1, c.c2)).collect();
+        println!("  {}", cells.join(" "));
+    }
     let config = design_config(&car, &schedule, &DesignOptions::default()).unwrap();
     let settings = *config.settings();
     let fs = settings.sample_rate_hz;
@@ -299,4 +316,25 @@ fn scheduled_controller_on_a_changing_road() {
     let (_, accel, load) = margins[1];
     assert!(accel < 0.0, "sprung acceleration vs passive 1500: {accel:+}");
     assert!(load < 0.0, "dynamic load vs passive 1500: {load:+}");
+}
+
+/// The paper's Table 4 as the schedule.
+#[test]
+fn table_4_schedule_on_a_changing_road() {
+    closed_loop(PaperSchedule::paper_table4(), "paper Table 4");
+}
+
+/// A coarse grid search on the closed-form band variances as the schedule (a stand-in for the
+/// damping optimiser).
+#[test]
+fn grid_search_schedule_on_a_changing_road() {
+    let roads = [Road::asphalt(), Road::concrete(), Road::rough()];
+    let schedule = grid_search_schedule(
+        &QuarterCar::default(),
+        &roads,
+        &DefaultDamperMap::mr_default(),
+        &GridSearch::default(),
+    )
+    .unwrap();
+    closed_loop(schedule, "grid search, 250 Ns/m steps, 20 m/s");
 }
