@@ -19,6 +19,19 @@
 //! `f32` on the hot path, `libm` for float functions, no indexing that can fail, no panics on any
 //! input. Features: `std` (default; the export helpers), `serde` (derives, `no_std`-compatible).
 #![cfg_attr(not(any(test, feature = "std")), no_std)]
+// No panicking path outside the tests: no unwrap/expect/panic, no indexing that can fail
+// (constant indices into fixed-size arrays are checked at compile time and allowed by the lint).
+#![cfg_attr(
+    not(test),
+    deny(
+        clippy::unwrap_used,
+        clippy::expect_used,
+        clippy::panic,
+        clippy::indexing_slicing,
+        clippy::unreachable,
+        clippy::todo
+    )
+)]
 
 pub mod controller;
 pub mod damper;
