@@ -8,7 +8,7 @@ fn main() {
     if args.len() > 1 { settings.speed = args[1].parse().unwrap(); }
     if args.len() > 2 { settings.fd_min = args[2].parse().unwrap(); }
     if args.len() > 3 { settings.fd_max = args[3].parse().unwrap(); }
-    if args.len() > 4 && args[4] == "full" { settings.constraint_rms = RmsScope::FullBand; }
+    if args.len() > 4 && args[4] == "band" { settings.constraint_rms = RmsScope::Band; }
     let mut opt = BandOptimizer::new(settings).unwrap();
     let t = std::time::Instant::now();
     for (name, road) in Road::paper_roads() {

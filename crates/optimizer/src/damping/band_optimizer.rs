@@ -15,7 +15,7 @@ use semiactive_quartercar::{QuarterCar, Road};
 
 use super::constraint::DampingConstraint;
 use super::error::DampingError;
-use super::problem::{BandProblem, Measurement};
+use super::problem::{BandProblem, DampingFamily, Measurement};
 use super::result::{BandOptimum, BandStatus, BoundSide, ConstraintReport};
 use super::settings::{BandPolicy, DampingSettings};
 use crate::sqp::{SqpSolver, SqpStatus};
@@ -76,18 +76,28 @@ impl BandOptimizer {
     /// [`DampingError`] for invalid model input.
     pub fn optimize(&mut self, car: &QuarterCar, road: &Road, policy: BandPolicy) -> Result<BandOptimum, DampingError> {
         let problem = BandProblem::new(car, road, policy, &self.settings)?;
-        let grid = self.seed_grid(&problem);
+        self.solve(&problem)
+    }
+
+    /// The optimum of a problem built with [`BandProblem::with_options`] (a passive damper, or
+    /// a cap on a second output) with the same settings.
+    ///
+    /// # Errors
+    /// [`DampingError`] for invalid model input.
+    pub fn solve(&mut self, problem: &BandProblem) -> Result<BandOptimum, DampingError> {
+        let problem = problem;
+        let grid = self.seed_grid(problem);
         let mut evaluations = grid.len();
         let starts = select_starts(&grid, self.settings.starts, 2.0 / (self.settings.seed_grid - 1) as f64);
         let mut best: Option<(Candidate, SqpStatus)> = None;
         let mut iterations = 0;
         for start in &starts {
             let x0 = DVector::from_vec(start.x.to_vec());
-            let solution = self.solver.solve(&problem, &x0).map_err(|e| DampingError::Solver(e.to_string()))?;
+            let solution = self.solver.solve(problem, &x0).map_err(|e| DampingError::Solver(e.to_string()))?;
             iterations += solution.iterations;
             evaluations += solution.function_evaluations;
             let x = [solution.x[0].clamp(0.0, 1.0), solution.x[1].clamp(0.0, 1.0)];
-            let Some(candidate) = score(&problem, x) else { continue };
+            let Some(candidate) = score(problem, x) else { continue };
             let replace = match &best {
                 None => true,
                 Some((b, b_status)) => {
@@ -116,7 +126,7 @@ impl BandOptimizer {
         } else {
             BandStatus::NotConverged
         };
-        self.report(&problem, point, status, starts.len(), iterations, evaluations)
+        self.report(problem, point, status, starts.len(), iterations, evaluations)
     }
 
     /// The seeding grid: `G x G` points of `[0, 1]^2`, edges included, without the undamped
@@ -124,9 +134,10 @@ impl BandOptimizer {
     fn seed_grid(&self, problem: &BandProblem) -> Vec<Candidate> {
         let g = self.settings.seed_grid;
         let step = 1.0 / (g - 1) as f64;
-        let mut out = Vec::with_capacity(g * g);
+        let rows = if problem.family() == DampingFamily::Passive { 1 } else { g };
+        let mut out = Vec::with_capacity(g * rows);
         for i in 0..g {
-            for j in 0..g {
+            for j in 0..rows {
                 if let Some(c) = score(problem, [i as f64 * step, j as f64 * step]) {
                     out.push(c);
                 }
@@ -196,7 +207,13 @@ impl BandOptimizer {
 fn score(problem: &BandProblem, x: [f64; 2]) -> Option<Candidate> {
     let c_max = problem.c_max();
     let m = problem.measure(x[0] * c_max, x[1] * c_max).ok()?;
-    let violation = problem.active_constraints().iter().map(|&c| (-problem.margin(&m, c).0).max(0.0)).sum();
+    let violation = problem
+        .active_constraints()
+        .iter()
+        .map(|&c| problem.margin(&m, c).0)
+        .chain(problem.cap_margin(&m).map(|c| c.0))
+        .map(|g| (-g).max(0.0))
+        .sum();
     m.objective.value.is_finite().then_some(Candidate { x, objective: m.objective.value, violation })
 }
 

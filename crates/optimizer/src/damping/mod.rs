@@ -8,18 +8,32 @@
 //!   crate, one model evaluation per point);
 //! - [`BandOptimizer`] / [`optimize_band`]: its global solution by a grid-seeded multi-start SQP;
 //! - [`DampingSettings`], [`BandPolicy`], [`RmsScope`], [`DampingConstraint`]: every choice the
-//!   paper leaves open, with documented defaults.
+//!   paper leaves open, with documented defaults;
+//! - [`DampingSchedule`]: every road x band, its JSON form and its export to the controller's
+//!   fixed-size table (and as Rust `const` source or a C header);
+//! - [`Baselines`], [`compare_bands`]: passive, best passive and static-optimal references, and
+//!   the per-band comparison behind the paper's Figures 5 and 6;
+//! - [`pareto_front`]: the comfort vs road-holding trade-off per road and band.
 
 mod band_optimizer;
+mod baseline;
 mod constraint;
 mod error;
+mod pareto;
 mod problem;
 mod result;
+mod schedule;
 mod settings;
 
 pub use band_optimizer::{BandOptimizer, MARGIN_TOL, optimize_band};
+pub use baseline::{
+    BandComparison, BandPerformance, Baselines, FULL_BAND_POLICY, PASSIVE_DAMPING_RATIO, compare_bands,
+    default_passive_coefficient,
+};
 pub use constraint::{ConstraintSet, DampingConstraint};
 pub use error::DampingError;
-pub use problem::{BandProblem, Measurement};
+pub use pareto::{ParetoPoint, pareto_front};
+pub use problem::{BandProblem, DampingFamily, Measurement, OutputCap};
 pub use result::{BandOptimum, BandStatus, BoundSide, ConstraintReport};
+pub use schedule::{DampingSchedule, NamedRoad};
 pub use settings::{BandPolicy, DampingSettings, RmsScope};

@@ -32,6 +32,29 @@ pub struct Measurement {
     pub rms_rattle_space: VarianceGradient,
     /// `RMS(zu - zr)` [m] (constraint (26)).
     pub rms_tyre_deflection: VarianceGradient,
+    /// Band variance of the capped output, when the problem has a cap.
+    pub capped: Option<VarianceGradient>,
+}
+
+/// Which damping laws the optimisation searches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DampingFamily {
+    /// The modified skyhook law: `c1` and `c2` both free in `[0, c_max]`.
+    #[default]
+    Skyhook,
+    /// A passive damper: `c1` free, `c2 = 0`.
+    Passive,
+}
+
+/// An extra upper limit on the band variance of a second output (the epsilon constraint of a
+/// Pareto front): `variance(output) <= max_variance`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct OutputCap {
+    /// The capped output.
+    pub output: Output,
+    /// Its largest allowed variance over the band.
+    pub max_variance: f64,
 }
 
 /// The damping problem of one band.
@@ -47,6 +70,8 @@ pub struct BandProblem {
     c_max: f64,
     /// The constraints in force (the policy's, minus the force limits switched off).
     active: Vec<DampingConstraint>,
+    family: DampingFamily,
+    cap: Option<OutputCap>,
     objective_scale: f64,
 }
 
@@ -56,7 +81,31 @@ impl BandProblem {
     /// # Errors
     /// [`DampingError`] for invalid settings or model input.
     pub fn new(car: &QuarterCar, road: &Road, policy: BandPolicy, settings: &DampingSettings) -> Result<Self, DampingError> {
+        Self::with_options(car, road, policy, settings, DampingFamily::Skyhook, None)
+    }
+
+    /// As [`BandProblem::new`], searching `family`, with an optional cap on a second output.
+    ///
+    /// # Errors
+    /// [`DampingError`] for invalid settings, model input or cap.
+    pub fn with_options(
+        car: &QuarterCar,
+        road: &Road,
+        policy: BandPolicy,
+        settings: &DampingSettings,
+        family: DampingFamily,
+        cap: Option<OutputCap>,
+    ) -> Result<Self, DampingError> {
         settings.validate()?;
+        if let Some(c) = cap {
+            if !(c.max_variance.is_finite() && c.max_variance > 0.0) {
+                return Err(DampingError::InvalidSetting {
+                    field: "cap.max_variance",
+                    value: c.max_variance,
+                    reason: "must be finite and > 0",
+                });
+            }
+        }
         let active = policy
             .constraints
             .iter()
@@ -76,6 +125,8 @@ impl BandProblem {
             fd_min: settings.fd_min,
             c_max: settings.c_max,
             active,
+            family,
+            cap,
             objective_scale: 1.0,
         };
         let centre = 0.5 * settings.c_max;
@@ -100,6 +151,30 @@ impl BandProblem {
     /// The constraints in force, in the paper's order.
     pub fn active_constraints(&self) -> &[DampingConstraint] {
         &self.active
+    }
+
+    /// The damping family searched.
+    pub fn family(&self) -> DampingFamily {
+        self.family
+    }
+
+    /// The cap on a second output, if any.
+    pub fn cap(&self) -> Option<OutputCap> {
+        self.cap
+    }
+
+    /// Normalised margin of the cap, `1 - variance / max_variance`, and its gradient in
+    /// `(c1, c2)`; `None` without a cap.
+    pub fn cap_margin(&self, m: &Measurement) -> Option<(f64, [f64; 2])> {
+        let cap = self.cap?;
+        let v = m.capped?;
+        let _ = cap.output;
+        Some((1.0 - v.value / cap.max_variance, [-v.d_c1 / cap.max_variance, -v.d_c2 / cap.max_variance]))
+    }
+
+    /// Number of inequality rows: the constraints in force, plus the cap.
+    fn rows(&self) -> usize {
+        self.active.len() + usize::from(self.cap.is_some())
     }
 
     /// Upper bound of the coefficients [Ns/m].
@@ -160,6 +235,7 @@ impl BandProblem {
             rms_force,
             rms_rattle_space: constraint_band[Output::RattleSpace].rms(),
             rms_tyre_deflection: constraint_band[Output::TyreDeflection].rms(),
+            capped: self.cap.map(|c| band[c.output]),
         })
     }
 
@@ -183,8 +259,8 @@ impl BandProblem {
                 out.objective = f;
                 out.gradient[0] = g[0];
                 out.gradient[1] = g[1];
-                for (i, &c) in self.active.iter().enumerate() {
-                    let (value, grad) = self.margin(&m, c);
+                let rows = self.active.iter().map(|&c| self.margin(&m, c)).chain(self.cap_margin(&m));
+                for (i, (value, grad)) in rows.enumerate() {
                     out.inequalities[i] = value;
                     out.inequality_jacobian[(i, 0)] = grad[0] * self.c_max;
                     out.inequality_jacobian[(i, 1)] = grad[1] * self.c_max;
@@ -200,7 +276,7 @@ impl BandProblem {
     }
 
     fn evaluation_at(&self, x: &DVector<f64>) -> Evaluation {
-        let mut e = Evaluation::zeros(2, self.active.len(), 0);
+        let mut e = Evaluation::zeros(2, self.rows(), 0);
         self.fill(x, &mut e);
         e
     }
@@ -212,7 +288,7 @@ impl ProblemSize for BandProblem {
         2
     }
     fn num_inequalities(&self) -> usize {
-        self.active.len()
+        self.rows()
     }
 }
 
@@ -247,6 +323,9 @@ impl Bounds for BandProblem {
     fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
         lower.fill(0.0);
         upper.fill(1.0);
+        if self.family == DampingFamily::Passive {
+            upper[1] = 0.0;
+        }
     }
 }
 
@@ -277,6 +356,7 @@ mod tests {
             xp[j] += h;
             xm[j] -= h;
             let (ep, em) = (p.evaluation_at(&xp), p.evaluation_at(&xm));
+            assert_eq!(ep.inequalities.len(), p.active.len());
             let fd = (ep.objective - em.objective) / (2.0 * h);
             assert!((fd - e.gradient[j]).abs() < 1e-6 * (1.0 + fd.abs()), "objective d/dx{j}: {fd} vs {}", e.gradient[j]);
             for i in 0..p.active.len() {

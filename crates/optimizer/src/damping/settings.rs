@@ -12,13 +12,15 @@ use crate::sqp::SqpSettings;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RmsScope {
-    /// The band being optimised (the default): with the road exciting the car in this band, the
-    /// damper force, suspension travel and tyre deflection stay within limits.
+    /// The whole frequency axis, whatever the band of the objective (the default): the damper
+    /// force, the suspension travel and the tyre deflection are limits on the whole response the
+    /// road causes, which is broadband; only the objective is band-limited.
     #[default]
-    Band,
-    /// The whole frequency axis, whatever the band of the objective.
     #[serde(rename = "full")]
     FullBand,
+    /// The band being optimised: the constraints hold for the part of the response in the band
+    /// (the reading in which the road excites the car only in that band).
+    Band,
 }
 
 /// What is optimised in one band: the objective output and the constraints that apply.
@@ -73,7 +75,7 @@ pub struct DampingSettings {
     /// Upper bound of both coefficients [Ns/m]; the lower bound is 0. Default 4000 Ns/m (where
     /// the paper's Table 4 stops).
     pub c_max: f64,
-    /// Whether the constraint RMS values are band-limited (default) or full-band.
+    /// Whether the constraint RMS values are full-band (default) or band-limited.
     pub constraint_rms: RmsScope,
     /// Grid points per axis of the deterministic seeding grid over the box (>= 2). Default 7.
     pub seed_grid: usize,
@@ -93,7 +95,7 @@ impl Default for DampingSettings {
             fd_max: 2000.0,
             fd_min: 100.0,
             c_max: 4000.0,
-            constraint_rms: RmsScope::Band,
+            constraint_rms: RmsScope::FullBand,
             seed_grid: 7,
             starts: 3,
             sqp: SqpSettings { derivatives_with_values: true, ..SqpSettings::default() },

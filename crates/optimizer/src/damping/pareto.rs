@@ -1,0 +1,78 @@
+//! The comfort vs road-holding trade-off that the paper discusses but does not show: a Pareto
+//! front per road and band by the epsilon-constraint method.
+//!
+//! Minimise the band variance of the body acceleration subject to the band variance of the
+//! dynamic load being at most `epsilon` (plus the constraints of the settings), for `epsilon`
+//! swept between the best road holding and the road holding at the best comfort. Each point is a
+//! global (multi-start) SQP solution, so the front is the true trade-off of the box.
+
+use serde::{Deserialize, Serialize};
+
+use semiactive_quartercar::{Band, Output, QuarterCar, Road};
+
+use super::band_optimizer::BandOptimizer;
+use super::constraint::ConstraintSet;
+use super::error::DampingError;
+use super::problem::{BandProblem, DampingFamily, OutputCap};
+use super::result::BandStatus;
+use super::settings::{BandPolicy, DampingSettings};
+
+/// One point of the front.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ParetoPoint {
+    /// Relative-velocity coefficient [Ns/m].
+    pub c1: f64,
+    /// Skyhook coefficient [Ns/m].
+    pub c2: f64,
+    /// RMS body acceleration over the band [m/s^2].
+    pub sprung_accel_rms: f64,
+    /// RMS dynamic load over the band [-].
+    pub dynamic_load_rms: f64,
+    /// How the point's optimisation ended.
+    pub status: BandStatus,
+}
+
+/// The front of `car` on `road` over `band`, `points >= 2` points from best road holding to best
+/// comfort, under `constraints` and the limits of `settings`.
+///
+/// # Errors
+/// [`DampingError`] for invalid input or `points < 2`.
+pub fn pareto_front(
+    car: &QuarterCar,
+    road: &Road,
+    band: Band,
+    constraints: ConstraintSet,
+    settings: &DampingSettings,
+    points: usize,
+) -> Result<Vec<ParetoPoint>, DampingError> {
+    if points < 2 {
+        return Err(DampingError::InvalidSetting { field: "points", value: points as f64, reason: "must be >= 2" });
+    }
+    let mut optimizer = BandOptimizer::new(settings.clone())?;
+    let comfort = BandPolicy { band, objective: Output::SprungAccel, constraints };
+    let holding = BandPolicy { band, objective: Output::DynamicLoad, constraints };
+    let point = |opt: &crate::damping::BandOptimum| -> Result<ParetoPoint, DampingError> {
+        let problem = BandProblem::new(car, road, comfort, settings)?;
+        let m = problem.measure(opt.c1, opt.c2)?;
+        let dl = BandProblem::with_options(car, road, holding, settings, DampingFamily::Skyhook, None)?.measure(opt.c1, opt.c2)?;
+        Ok(ParetoPoint {
+            c1: opt.c1,
+            c2: opt.c2,
+            sprung_accel_rms: m.objective.value.sqrt(),
+            dynamic_load_rms: dl.objective.value.sqrt(),
+            status: opt.status,
+        })
+    };
+    let best_holding = point(&optimizer.optimize(car, road, holding)?)?;
+    let best_comfort = point(&optimizer.optimize(car, road, comfort)?)?;
+    let (lo, hi) = (best_holding.dynamic_load_rms, best_comfort.dynamic_load_rms);
+    let mut front = vec![best_holding];
+    for k in 1..points - 1 {
+        let eps_rms = lo + (hi - lo) * k as f64 / (points - 1) as f64;
+        let cap = OutputCap { output: Output::DynamicLoad, max_variance: eps_rms * eps_rms };
+        let problem = BandProblem::with_options(car, road, comfort, settings, DampingFamily::Skyhook, Some(cap))?;
+        front.push(point(&optimizer.solve(&problem)?)?);
+    }
+    front.push(best_comfort);
+    Ok(front)
+}
