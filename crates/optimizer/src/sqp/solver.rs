@@ -2,28 +2,41 @@
 //!
 //! Each iteration at `x_k` (always within the bounds):
 //!
-//! 1. solve the plain QP (`qp.rs`) with the damped-BFGS matrix `B_k` (`bfgs.rs`); if it is
-//!    inconsistent (or Clarabel fails on it), solve the elastic QP with penalty `rho`, raised by
-//!    10x by the steering rule of Byrd, Lopez-Calva and Nocedal (2012) until the step reduces the
-//!    linearised violation by at least a tenth of the reduction the feasibility QP (`w = 0`)
+//! 1. solve the plain QP (`qp.rs`) with the damped-BFGS matrix `B_k` (`bfgs.rs`). If it is
+//!    inconsistent, if Clarabel fails on it, or if its multipliers exceed
+//!    `elastic_multiplier_limit * max(1, ||grad f||_inf)` (a nearly inconsistent
+//!    linearisation), solve the elastic QP with penalty `rho`, raised 10x at a time by the
+//!    steering rule of Byrd, Lopez-Calva and Nocedal (2012) until the step reduces the
+//!    linearised violation by at least a tenth of what the feasibility QP (`w = 0`, Hessian `I`)
 //!    achieves; past `elastic_penalty_max` take the feasibility step itself (restoration, merit
-//!    `theta` alone). When the feasibility QP cannot reduce the violation `theta > 0` any
-//!    further (relative `infeasibility_tol`), `x_k` is a stationary point of the violation and the
-//!    solve ends `Infeasible` there;
-//! 2. test the KKT conditions at `x_k` with the QP's multipliers (`kkt.rs`); stop if they hold;
-//! 3. raise the l1 penalty to `(1 + margin) ||lambda||_inf` and backtrack on the merit function
-//!    (`merit.rs`, `line_search.rs`) from `alpha = 1`; if the full step is rejected while it
-//!    increased the violation, try the second-order correction: the same QP with the constraint
-//!    values replaced by `c(x_k + d) - J_k d`, accepted if the corrected point passes the Armijo
-//!    test of the full step (Nocedal and Wright 2006, section 18.3, Algorithm 18.3);
+//!    `theta` alone);
+//! 2. test the KKT conditions at `x_k` with the QP's multipliers (`kkt.rs`), and, if they fail
+//!    at a feasible point, with least-squares multipliers on the QP's active set
+//!    (`multipliers.rs`); stop if either certifies;
+//! 3. update the l1 penalty weights (`merit.rs`, one per constraint, Powell's rule) and
+//!    backtrack on the merit function (`line_search.rs`) from `alpha = 1`; if the full step of
+//!    a consistent QP is rejected while it increased the violation, try the second-order
+//!    correction: the same QP with the constraint values replaced by `c(x_k + d) - J_k d`,
+//!    accepted if the corrected point passes the Armijo test of the full step (Nocedal and
+//!    Wright 2006, section 18.3, Algorithm 18.3);
 //! 4. evaluate the derivatives at the accepted point, test the KKT conditions there with the same
 //!    multipliers (stop if they hold), and update `B` with `s = x_{k+1} - x_k` and
 //!    `y = grad L(x_{k+1}, lambda) - grad L(x_k, lambda)`.
 //!
+//! Local infeasibility: when the feasibility QP cannot reduce the violation `theta > 0` (relative
+//! `infeasibility_tol`), `x_k` is a first-order stationary point of `theta`. The objective-driven
+//! elastic step is still taken (the point may be a saddle or maximum of `theta`, as at a zero
+//! constraint gradient); only when that step is negligible or its line search fails is the point
+//! a candidate, and then the coordinate probes `x +- delta_j e_j` (`delta_j = 0.01 max(1, |x_j|)`,
+//! at most three times per solve) look for a decrease of `theta` that first derivatives cannot
+//! see. If none is found the solve ends `Infeasible` at `x_k`, the least-violation point.
+//!
 //! A QP failure or a line-search failure first resets `B` and retries the iteration; only a
 //! second failure with a fresh `B` ends the solve. Trial points are clipped into the bounds, so
 //! the problem is never evaluated outside them; non-finite values at a trial point shrink the
-//! step. The starting point is projected into the bounds.
+//! step. The starting point is projected into the bounds. Every solve starts from the same
+//! state (`B = I`, zero penalties, no remembered QP active set), so a reused solver gives the
+//! same result as a new one.
 //!
 //! References: J. Nocedal and S. J. Wright, Numerical Optimization, 2nd ed., Springer 2006,
 //! chapter 18; R. H. Byrd, G. Lopez-Calva and J. Nocedal, "A line search exact penalty method
