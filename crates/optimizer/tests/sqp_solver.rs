@@ -441,3 +441,17 @@ fn iteration_limit_is_a_status() {
     assert_eq!(sol.status, SqpStatus::MaxIterations);
     assert_eq!(sol.iterations, 2);
 }
+
+#[test]
+fn the_solver_can_move_to_another_thread() {
+    fn assert_send<T: Send>(_: &T) {}
+    let solver = solver();
+    assert_send(&solver);
+    let handle = std::thread::spawn(move || {
+        let mut solver = solver;
+        let p = hs71();
+        let a = HsAdapter::new(&p);
+        solver.solve(&a, &v(&p.x0)).unwrap().status
+    });
+    assert_eq!(handle.join().unwrap(), SqpStatus::Converged);
+}

@@ -15,10 +15,15 @@
 //! inheriting the penalty of the largest multiplier. In elastic mode every weight is at least
 //! the elastic penalty `rho` of the step.
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 
 use super::problem::Evaluation;
 use super::solution::Multipliers;
+
+/// `J[i, :] d` without allocating.
+fn row_dot(jacobian: &DMatrix<f64>, i: usize, d: &DVector<f64>) -> f64 {
+    jacobian.row(i).iter().zip(d.iter()).map(|(a, b)| a * b).sum()
+}
 
 /// `theta(x) = sum_i max(0, -g_i) + sum_i |h_i|` at `eval`.
 pub(crate) fn l1_violation(eval: &Evaluation) -> f64 {
@@ -31,11 +36,11 @@ pub(crate) fn l1_violation(eval: &Evaluation) -> f64 {
 pub(crate) fn linearised_violation(eval: &Evaluation, d: &DVector<f64>) -> f64 {
     let mut total = 0.0;
     for i in 0..eval.inequalities.len() {
-        let v = eval.inequalities[i] + eval.inequality_jacobian.row(i).transpose().dot(d);
+        let v = eval.inequalities[i] + row_dot(&eval.inequality_jacobian, i, d);
         total += (-v).max(0.0);
     }
     for i in 0..eval.equalities.len() {
-        let v = eval.equalities[i] + eval.equality_jacobian.row(i).transpose().dot(d);
+        let v = eval.equalities[i] + row_dot(&eval.equality_jacobian, i, d);
         total += v.abs();
     }
     total
@@ -119,11 +124,11 @@ impl L1Merit {
     pub(crate) fn weighted_linearised_violation(&self, eval: &Evaluation, d: &DVector<f64>) -> f64 {
         let mut total = 0.0;
         for i in 0..eval.inequalities.len() {
-            let v = eval.inequalities[i] + eval.inequality_jacobian.row(i).transpose().dot(d);
+            let v = eval.inequalities[i] + row_dot(&eval.inequality_jacobian, i, d);
             total += self.inequality_weights[i] * (-v).max(0.0);
         }
         for i in 0..eval.equalities.len() {
-            let v = eval.equalities[i] + eval.equality_jacobian.row(i).transpose().dot(d);
+            let v = eval.equalities[i] + row_dot(&eval.equality_jacobian, i, d);
             total += self.equality_weights[i] * v.abs();
         }
         total
@@ -152,7 +157,6 @@ impl L1Merit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::DMatrix;
 
     fn eval_at(x: &[f64]) -> Evaluation {
         // f = x0^2 + x1^2, g = x0 + x1 - 1 >= 0, h = x0 - x1 = 0
