@@ -26,24 +26,36 @@ fn iterations_without_clarabel_allocate_nothing() {
     // HS71 needs Clarabel for its first QP only (the active set does not change afterwards).
     assert_eq!(first.qp_interior_point_solves, 1, "{first:?}");
 
-    let mut counts = Vec::with_capacity(64);
-    let before = dhat::HeapStats::get().total_blocks;
-    let sol = solver
-        .solve_with_callback(&a, &x0, |_| {
-            counts.push(dhat::HeapStats::get().total_blocks);
-            ControlFlow::Continue(())
-        })
-        .unwrap();
-    let after = dhat::HeapStats::get().total_blocks;
-    assert_eq!(sol, first);
-    assert!(counts.len() >= 3);
-    let per_iteration: Vec<u64> = counts.windows(2).map(|w| w[1] - w[0]).collect();
+    // dhat counts every thread's allocations (the test harness's too), so a sporadic foreign one
+    // may land in a window; our own would land there in every repetition. Take the minimum.
+    let mut least: Option<Vec<u64>> = None;
+    let (mut before, mut after, mut first_step) = (0, 0, 0);
+    for _ in 0..5 {
+        let mut counts = Vec::with_capacity(64);
+        before = dhat::HeapStats::get().total_blocks;
+        let sol = solver
+            .solve_with_callback(&a, &x0, |_| {
+                counts.push(dhat::HeapStats::get().total_blocks);
+                ControlFlow::Continue(())
+            })
+            .unwrap();
+        after = dhat::HeapStats::get().total_blocks;
+        assert_eq!(sol, first);
+        assert!(counts.len() >= 3);
+        first_step = counts[0] - before;
+        let per_iteration: Vec<u64> = counts.windows(2).map(|w| w[1] - w[0]).collect();
+        least = Some(match least {
+            None => per_iteration,
+            Some(l) => l.iter().zip(&per_iteration).map(|(a, b)| *a.min(b)).collect(),
+        });
+    }
+    let per_iteration = least.unwrap();
     assert!(per_iteration.iter().all(|&n| n == 0), "allocations per iteration: {per_iteration:?}");
     // The whole second solve: Clarabel's first QP, plus the solution's vectors.
     println!(
         "allocations: whole solve {}, up to the first accepted step {}, per later iteration {:?}",
         after - before,
-        counts[0] - before,
+        first_step,
         per_iteration
     );
 }
