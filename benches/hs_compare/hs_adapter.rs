@@ -5,12 +5,12 @@
 
 use std::cell::RefCell;
 
-use semiactive::optimizer::sqp::{DMatrix, DVector};
-use semiactive_hs_suite::{HsProblem, ProblemKind};
 use semiactive::optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient,
     NonlinearProgram, Objective, ProblemSize,
 };
+use semiactive::optimizer::sqp::{DMatrix, DVector};
+use semiactive_hs_suite::{HsProblem, ProblemKind};
 
 /// `HsProblem` seen as a `NonlinearProgram`; `evaluate` computes all constraints (and the whole
 /// Jacobian) once per call.
