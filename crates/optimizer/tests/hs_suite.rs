@@ -221,8 +221,10 @@ fn exceptions(number: u32) -> Option<(Evidence, &'static str)> {
         13 => Some((
             Evidence::NoKktPoint(|p, sol| {
                 // The iterates approach the cusp x* = (1, 0) with multipliers growing without
-                // bound; the solve ends without a KKT certificate, feasible to 1e-6, within 2e-3
-                // of f* (below it, which the cubic constraint allows at a 1e-6 violation).
+                // bound, switch to the elastic QP past the multiplier limit, and the solve ends
+                // without a KKT certificate (a line-search failure at x = (1.00055, 0)), feasible
+                // to 1e-6 and within 2e-3 of f* (below it: the cubic constraint allows
+                // x1 = 1 + v^(1/3) at a violation v).
                 if sol.status == SqpStatus::Converged {
                     return Err("claims convergence although no KKT point exists".into());
                 }

@@ -447,6 +447,7 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 return Ok(SqpStatus::MaxIterations);
             }
             if !self.budget_left() {
+                self.update_kkt();
                 return Ok(SqpStatus::MaxFunctionEvaluations);
             }
 
