@@ -455,3 +455,120 @@ fn the_solver_can_move_to_another_thread() {
     });
     assert_eq!(handle.join().unwrap(), SqpStatus::Converged);
 }
+
+/// A larger problem (60 variables, 1 nonlinear and 20 linear inequalities, 1 equality, bounds):
+/// min sum_i (x_i - a_i)^2 + (x_i - x_{i+1})^2 / 2 s.t. |x|^2 <= 10, sum x_i = 3,
+/// x_{3k} - x_{3k+1} >= -0.1 (k < 20), -1 <= x <= 2. Convex, so the KKT point found is the
+/// global minimum; checked against the KKT conditions recomputed here.
+#[test]
+fn sixty_variables_converge_to_a_verified_kkt_point() {
+    const N: usize = 60;
+    struct Big;
+    fn a(i: usize) -> f64 {
+        ((i * 7 % 11) as f64 - 5.0) / 2.0
+    }
+    impl ProblemSize for Big {
+        type Error = std::convert::Infallible;
+        fn num_variables(&self) -> usize {
+            N
+        }
+        fn num_inequalities(&self) -> usize {
+            21
+        }
+        fn num_equalities(&self) -> usize {
+            1
+        }
+    }
+    impl Objective for Big {
+        fn objective(&self, x: &DVector<f64>) -> Result<f64, Self::Error> {
+            let mut f = 0.0;
+            for i in 0..N {
+                f += (x[i] - a(i)).powi(2);
+                if i + 1 < N {
+                    f += 0.5 * (x[i] - x[i + 1]).powi(2);
+                }
+            }
+            Ok(f)
+        }
+    }
+    impl Gradient for Big {
+        fn gradient(&self, x: &DVector<f64>, g: &mut DVector<f64>) -> Result<(), Self::Error> {
+            for i in 0..N {
+                g[i] = 2.0 * (x[i] - a(i));
+                if i + 1 < N {
+                    g[i] += x[i] - x[i + 1];
+                }
+                if i > 0 {
+                    g[i] -= x[i - 1] - x[i];
+                }
+            }
+            Ok(())
+        }
+    }
+    impl Constraints for Big {
+        fn inequalities(&self, x: &DVector<f64>, c: &mut DVector<f64>) -> Result<(), Self::Error> {
+            c[0] = 10.0 - x.norm_squared();
+            for k in 0..20 {
+                c[k + 1] = x[3 * k] - x[3 * k + 1] + 0.1;
+            }
+            Ok(())
+        }
+        fn equalities(&self, x: &DVector<f64>, c: &mut DVector<f64>) -> Result<(), Self::Error> {
+            c[0] = x.sum() - 3.0;
+            Ok(())
+        }
+    }
+    impl ConstraintJacobian for Big {
+        fn inequality_jacobian(
+            &self,
+            x: &DVector<f64>,
+            j: &mut DMatrix<f64>,
+        ) -> Result<(), Self::Error> {
+            j.fill(0.0);
+            for i in 0..N {
+                j[(0, i)] = -2.0 * x[i];
+            }
+            for k in 0..20 {
+                j[(k + 1, 3 * k)] = 1.0;
+                j[(k + 1, 3 * k + 1)] = -1.0;
+            }
+            Ok(())
+        }
+        fn equality_jacobian(
+            &self,
+            _: &DVector<f64>,
+            j: &mut DMatrix<f64>,
+        ) -> Result<(), Self::Error> {
+            j.fill(1.0);
+            Ok(())
+        }
+    }
+    impl Bounds for Big {
+        fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
+            lower.fill(-1.0);
+            upper.fill(2.0);
+        }
+    }
+    impl NonlinearProgram for Big {}
+
+    let sol = solver().solve(&Big, &DVector::zeros(N)).unwrap();
+    assert_eq!(sol.status, SqpStatus::Converged, "{:?}", sol.kkt);
+    assert!(sol.constraint_violation <= 1e-8);
+    // Recompute stationarity independently.
+    let mut g = DVector::zeros(N);
+    Big.gradient(&sol.x, &mut g).unwrap();
+    let mut ji = DMatrix::zeros(21, N);
+    Big.inequality_jacobian(&sol.x, &mut ji).unwrap();
+    let m = &sol.multipliers;
+    let residual = &g
+        - ji.transpose() * &m.inequalities
+        - DVector::from_element(N, m.equalities[0])
+        - &m.lower_bounds
+        + &m.upper_bounds;
+    assert!(residual.amax() <= 1e-6 * g.amax().max(1.0), "stationarity {}", residual.amax());
+    assert!(m.inequalities.iter().all(|&l| l >= 0.0));
+    println!(
+        "60 variables: {} iterations, {} QPs ({} in Clarabel)",
+        sol.iterations, sol.qp_solves, sol.qp_interior_point_solves
+    );
+}
