@@ -25,8 +25,10 @@
 //! scaling would be frozen at the first data), dense blocks in CSC with structural zeros kept.
 //! Instead, every solve scales each row of `A` to unit infinity norm and the objective by
 //! `1 / max(1, ||q||_inf, max|B|)`; multipliers are mapped back. A solve that does not end
-//! `Solved` is checked against its own residuals (reduced-accuracy results are accepted when the
-//! primal and dual residuals are below `1e-6` of the data); otherwise it is retried once with
+//! `Solved` is checked against its own residuals (a reduced-accuracy result, `AlmostSolved`,
+//! `InsufficientProgress`, `MaxIterations` and the like, is accepted when the primal and dual
+//! residuals are below `1e-6` of the data, the multipliers are nonnegative and the
+//! complementarity gap is below `1e-8` of the objective's terms); otherwise it is retried once with
 //! fallback settings (a fresh solver with Clarabel's equilibration on, twice the iterations,
 //! looser tolerances). Interior-point solutions are never exactly on active constraints: a row
 //! counts as active when its scaled slack is below its scaled multiplier; the multipliers of
@@ -560,6 +562,28 @@ impl QpSubproblem {
         if primal > 1e-6 * b_norm {
             return false;
         }
+        // Complementarity and dual sign: sum_i |(b - A v)_i z_i| over the nonnegative rows,
+        // relative to the size of the objective's terms, and z >= 0 there. Without it a feasible
+        // v and any z balancing P v + q would pass.
+        let mut gap = 0.0;
+        for (ri, &z) in r.iter().zip(&self.z).skip(l.num_zero_rows) {
+            let slack = -ri;
+            if z < -1e-9 {
+                return false;
+            }
+            gap += (slack.max(0.0) * z.max(0.0)).abs();
+        }
+        let mut objective_scale = 1.0_f64;
+        for col in 0..l.num_vars {
+            objective_scale = objective_scale.max((self.q[col] * self.v[col]).abs());
+            for k in l.p_colptr[col]..l.p_colptr[col + 1] {
+                objective_scale =
+                    objective_scale.max((self.p_nz[k] * self.v[col] * self.v[l.p_rowval[k]]).abs());
+            }
+        }
+        if gap > 1e-8 * objective_scale {
+            return false;
+        }
         // Dual: P v + q + A^T z (P symmetric, upper triangle stored).
         let r = &mut self.residual[..l.num_vars];
         r.copy_from_slice(&self.q);
@@ -886,5 +910,60 @@ mod tests {
         assert_eq!(step.multipliers.inequalities[0], 0.0);
         assert!((step.multipliers.upper_bounds[1] - 3.0).abs() < 1e-6);
         assert_eq!(step.multipliers.lower_bounds[0], 0.0);
+    }
+}
+
+#[cfg(test)]
+mod fallback_tests {
+    use super::*;
+
+    /// With too few interior-point iterations the primary solve ends `MaxIterations`; the
+    /// residual check or the fallback solve (equilibration on, twice the iterations) must still
+    /// produce the solution, and never a silently wrong one.
+    #[test]
+    fn iteration_limit_goes_to_the_residual_check_or_the_fallback() {
+        let hessian = DMatrix::identity(2, 2) * 2.0;
+        let gradient = DVector::from_vec(vec![-2.0, -4.0]);
+        let g = DVector::from_vec(vec![1.0]);
+        let jg = DMatrix::from_row_slice(1, 2, &[-1.0, -1.0]);
+        let h = DVector::from_vec(vec![-0.25]);
+        let jh = DMatrix::from_row_slice(1, 2, &[1.0, 0.0]);
+        let x = DVector::zeros(2);
+        let lower = DVector::from_element(2, f64::NEG_INFINITY);
+        let upper = DVector::from_vec(vec![f64::INFINITY, 10.0]);
+        let input = QpInput {
+            hessian: &hessian,
+            gradient: &gradient,
+            objective_weight: 1.0,
+            inequalities: &g,
+            inequality_jacobian: &jg,
+            equalities: &h,
+            equality_jacobian: &jh,
+            x: &x,
+            lower: &lower,
+            upper: &upper,
+            elastic_penalty: 0.0,
+        };
+        for max_iterations in [2, 4, 6] {
+            let settings = QpSettings {
+                max_iterations,
+                tolerance: 1e-10,
+                active_set_tol: 1e-7,
+                warm_start: false,
+            };
+            let mut qp = QpSubproblem::new(QpForm::Plain, 1, 1, &lower, &upper, settings);
+            let mut step = QpStep::zeros(2, 1, 1);
+            let outcome = qp.solve(&input, &mut step);
+            if outcome.is_usable() {
+                assert!((step.d[0] - 0.25).abs() < 1e-6 && (step.d[1] - 0.75).abs() < 1e-6);
+            } else {
+                assert_eq!(outcome, QpOutcome::Failed);
+                assert_eq!(qp.clarabel_solves, 2, "a failure is reported only after the fallback");
+            }
+            println!(
+                "max_iterations {max_iterations}: {outcome:?}, {} Clarabel solves",
+                qp.clarabel_solves
+            );
+        }
     }
 }
