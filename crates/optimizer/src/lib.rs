@@ -5,5 +5,5 @@
 //!   Clarabel;
 //! - `damping`: the paper's problem, per road and frequency band, and the damping schedule.
 
-pub mod sqp;
 pub mod damping;
+pub mod sqp;

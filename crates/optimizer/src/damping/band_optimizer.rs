@@ -74,7 +74,12 @@ impl BandOptimizer {
     ///
     /// # Errors
     /// [`DampingError`] for invalid model input.
-    pub fn optimize(&mut self, car: &QuarterCar, road: &Road, policy: BandPolicy) -> Result<BandOptimum, DampingError> {
+    pub fn optimize(
+        &mut self,
+        car: &QuarterCar,
+        road: &Road,
+        policy: BandPolicy,
+    ) -> Result<BandOptimum, DampingError> {
         let problem = BandProblem::new(car, road, policy, &self.settings)?;
         self.solve(&problem)
     }
@@ -85,15 +90,16 @@ impl BandOptimizer {
     /// # Errors
     /// [`DampingError`] for invalid model input.
     pub fn solve(&mut self, problem: &BandProblem) -> Result<BandOptimum, DampingError> {
-        let problem = problem;
         let grid = self.seed_grid(problem);
         let mut evaluations = grid.len();
-        let starts = select_starts(&grid, self.settings.starts, 2.0 / (self.settings.seed_grid - 1) as f64);
+        let starts =
+            select_starts(&grid, self.settings.starts, 2.0 / (self.settings.seed_grid - 1) as f64);
         let mut best: Option<(Candidate, SqpStatus)> = None;
         let mut iterations = 0;
         for start in &starts {
             let x0 = DVector::from_vec(start.x.to_vec());
-            let solution = self.solver.solve(problem, &x0).map_err(|e| DampingError::Solver(e.to_string()))?;
+            let solution =
+                self.solver.solve(problem, &x0).map_err(|e| DampingError::Solver(e.to_string()))?;
             iterations += solution.iterations;
             evaluations += solution.function_evaluations;
             let x = [solution.x[0].clamp(0.0, 1.0), solution.x[1].clamp(0.0, 1.0)];
@@ -102,8 +108,12 @@ impl BandOptimizer {
                 None => true,
                 Some((b, b_status)) => {
                     // a converged solution beats an unconverged one of about the same quality
-                    if candidate.feasible() && b.feasible() && solution.status.is_converged() != b_status.is_converged() {
-                        solution.status.is_converged() && candidate.objective <= b.objective * (1.0 + 1e-9) + 1e-15
+                    if candidate.feasible()
+                        && b.feasible()
+                        && solution.status.is_converged() != b_status.is_converged()
+                    {
+                        solution.status.is_converged()
+                            && candidate.objective <= b.objective * (1.0 + 1e-9) + 1e-15
                             || !b_status.is_converged() && candidate.objective < b.objective
                     } else {
                         candidate.better_than(b)
@@ -117,7 +127,13 @@ impl BandOptimizer {
         // The best grid point stands in if every start failed outright.
         let (point, sqp_status) = match best {
             Some(b) => b,
-            None => (grid.iter().copied().reduce(|a, b| if b.better_than(&a) { b } else { a }).ok_or_else(|| DampingError::Solver("empty seeding grid".into()))?, SqpStatus::Unsolved),
+            None => (
+                grid.iter()
+                    .copied()
+                    .reduce(|a, b| if b.better_than(&a) { b } else { a })
+                    .ok_or_else(|| DampingError::Solver("empty seeding grid".into()))?,
+                SqpStatus::Unsolved,
+            ),
         };
         let status = if !point.feasible() {
             BandStatus::Infeasible
@@ -173,8 +189,11 @@ impl BandOptimizer {
                 }
             })
             .collect();
-        let violated: Vec<DampingConstraint> =
-            if status == BandStatus::Infeasible { constraints.iter().filter(|c| !c.satisfied).map(|c| c.constraint).collect() } else { Vec::new() };
+        let violated: Vec<DampingConstraint> = if status == BandStatus::Infeasible {
+            constraints.iter().filter(|c| !c.satisfied).map(|c| c.constraint).collect()
+        } else {
+            Vec::new()
+        };
         let side = |x: f64| {
             if x <= 1e-9 {
                 BoundSide::Lower
@@ -214,7 +233,11 @@ fn score(problem: &BandProblem, x: [f64; 2]) -> Option<Candidate> {
         .chain(problem.cap_margin(&m).map(|c| c.0))
         .map(|g| (-g).max(0.0))
         .sum();
-    m.objective.value.is_finite().then_some(Candidate { x, objective: m.objective.value, violation })
+    m.objective.value.is_finite().then_some(Candidate {
+        x,
+        objective: m.objective.value,
+        violation,
+    })
 }
 
 /// Up to `count` best candidates, each at least `min_distance` (in the scaled box, max-norm)
@@ -235,7 +258,9 @@ fn select_starts(grid: &[Candidate], count: usize, min_distance: f64) -> Vec<Can
         if chosen.len() == count {
             break;
         }
-        let far = chosen.iter().all(|p| (p.x[0] - c.x[0]).abs().max((p.x[1] - c.x[1]).abs()) >= min_distance - 1e-12);
+        let far = chosen
+            .iter()
+            .all(|p| (p.x[0] - c.x[0]).abs().max((p.x[1] - c.x[1]).abs()) >= min_distance - 1e-12);
         if far {
             chosen.push(c);
         }

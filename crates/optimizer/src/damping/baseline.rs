@@ -24,8 +24,11 @@ pub fn default_passive_coefficient(car: &QuarterCar) -> f64 {
 }
 
 /// The full-band comfort problem: body acceleration over `[0, inf)` with all four constraints.
-pub const FULL_BAND_POLICY: BandPolicy =
-    BandPolicy { band: Band::FULL, objective: Output::SprungAccel, constraints: ConstraintSet::ALL };
+pub const FULL_BAND_POLICY: BandPolicy = BandPolicy {
+    band: Band::FULL,
+    objective: Output::SprungAccel,
+    constraints: ConstraintSet::ALL,
+};
 
 /// The three reference settings of one car on one road.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -43,10 +46,20 @@ impl Baselines {
     ///
     /// # Errors
     /// [`DampingError`] for invalid input.
-    pub fn compute(car: &QuarterCar, road: &Road, settings: &DampingSettings) -> Result<Self, DampingError> {
+    pub fn compute(
+        car: &QuarterCar,
+        road: &Road,
+        settings: &DampingSettings,
+    ) -> Result<Self, DampingError> {
         let mut optimizer = BandOptimizer::new(settings.clone())?;
-        let passive_problem =
-            BandProblem::with_options(car, road, FULL_BAND_POLICY, settings, DampingFamily::Passive, None)?;
+        let passive_problem = BandProblem::with_options(
+            car,
+            road,
+            FULL_BAND_POLICY,
+            settings,
+            DampingFamily::Passive,
+            None,
+        )?;
         Ok(Self {
             passive: default_passive_coefficient(car),
             best_passive: optimizer.solve(&passive_problem)?,
@@ -81,9 +94,21 @@ pub struct BandComparison {
     pub dynamic_optimal: BandPerformance,
 }
 
-fn performance(car: &QuarterCar, road: &Road, speed: f64, c1: f64, c2: f64, band: Band) -> Result<BandPerformance, DampingError> {
+fn performance(
+    car: &QuarterCar,
+    road: &Road,
+    speed: f64,
+    c1: f64,
+    c2: f64,
+    band: Band,
+) -> Result<BandPerformance, DampingError> {
     let v = RandomResponse::new(car, road, speed, Damping::new(c1, c2)?)?.variances(band);
-    Ok(BandPerformance { c1, c2, sprung_accel_rms: v[Output::SprungAccel].sqrt(), dynamic_load_rms: v[Output::DynamicLoad].sqrt() })
+    Ok(BandPerformance {
+        c1,
+        c2,
+        sprung_accel_rms: v[Output::SprungAccel].sqrt(),
+        dynamic_load_rms: v[Output::DynamicLoad].sqrt(),
+    })
 }
 
 /// Per band of `schedule`, on its road `road_index`: RMS comfort and road holding of the
@@ -91,7 +116,11 @@ fn performance(car: &QuarterCar, road: &Road, speed: f64, c1: f64, c2: f64, band
 ///
 /// # Errors
 /// [`DampingError`] for an out-of-range road or invalid input.
-pub fn compare_bands(schedule: &DampingSchedule, road_index: usize, baselines: &Baselines) -> Result<Vec<BandComparison>, DampingError> {
+pub fn compare_bands(
+    schedule: &DampingSchedule,
+    road_index: usize,
+    baselines: &Baselines,
+) -> Result<Vec<BandComparison>, DampingError> {
     let road = schedule
         .roads
         .get(road_index)

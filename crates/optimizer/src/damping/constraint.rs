@@ -82,10 +82,12 @@ impl fmt::Display for DampingConstraint {
 impl FromStr for DampingConstraint {
     type Err = DampingError;
     fn from_str(s: &str) -> Result<Self, DampingError> {
-        Self::ALL.into_iter().find(|c| c.name() == s.trim()).ok_or_else(|| DampingError::UnknownName {
-            kind: "constraint",
-            name: s.to_string(),
-            expected: "fd_max, fd_min, rattle_space, tyre_deflection",
+        Self::ALL.into_iter().find(|c| c.name() == s.trim()).ok_or_else(|| {
+            DampingError::UnknownName {
+                kind: "constraint",
+                name: s.to_string(),
+                expected: "fd_max, fd_min, rattle_space, tyre_deflection",
+            }
         })
     }
 }
@@ -158,7 +160,10 @@ mod tests {
         }
         assert!("fd".parse::<DampingConstraint>().is_err());
         let s = ConstraintSet::of(&[DampingConstraint::RattleSpace, DampingConstraint::ForceMax]);
-        assert_eq!(s.iter().collect::<Vec<_>>(), vec![DampingConstraint::ForceMax, DampingConstraint::RattleSpace]);
+        assert_eq!(
+            s.iter().collect::<Vec<_>>(),
+            vec![DampingConstraint::ForceMax, DampingConstraint::RattleSpace]
+        );
         assert_eq!(ConstraintSet::ALL.len(), 4);
         assert!(ConstraintSet::FORCES.contains(DampingConstraint::ForceMin));
         assert!(!ConstraintSet::FORCES.contains(DampingConstraint::TyreDeflection));

@@ -27,8 +27,8 @@ mod settings;
 
 pub use band_optimizer::{BandOptimizer, MARGIN_TOL, optimize_band};
 pub use baseline::{
-    BandComparison, BandPerformance, Baselines, FULL_BAND_POLICY, PASSIVE_DAMPING_RATIO, compare_bands,
-    default_passive_coefficient,
+    BandComparison, BandPerformance, Baselines, FULL_BAND_POLICY, PASSIVE_DAMPING_RATIO,
+    compare_bands, default_passive_coefficient,
 };
 pub use constraint::{ConstraintSet, DampingConstraint};
 pub use error::DampingError;

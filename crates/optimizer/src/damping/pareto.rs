@@ -46,7 +46,11 @@ pub fn pareto_front(
     points: usize,
 ) -> Result<Vec<ParetoPoint>, DampingError> {
     if points < 2 {
-        return Err(DampingError::InvalidSetting { field: "points", value: points as f64, reason: "must be >= 2" });
+        return Err(DampingError::InvalidSetting {
+            field: "points",
+            value: points as f64,
+            reason: "must be >= 2",
+        });
     }
     let mut optimizer = BandOptimizer::new(settings.clone())?;
     let comfort = BandPolicy { band, objective: Output::SprungAccel, constraints };
@@ -54,7 +58,9 @@ pub fn pareto_front(
     let point = |opt: &crate::damping::BandOptimum| -> Result<ParetoPoint, DampingError> {
         let problem = BandProblem::new(car, road, comfort, settings)?;
         let m = problem.measure(opt.c1, opt.c2)?;
-        let dl = BandProblem::with_options(car, road, holding, settings, DampingFamily::Skyhook, None)?.measure(opt.c1, opt.c2)?;
+        let dl =
+            BandProblem::with_options(car, road, holding, settings, DampingFamily::Skyhook, None)?
+                .measure(opt.c1, opt.c2)?;
         Ok(ParetoPoint {
             c1: opt.c1,
             c2: opt.c2,
@@ -70,7 +76,14 @@ pub fn pareto_front(
     for k in 1..points - 1 {
         let eps_rms = lo + (hi - lo) * k as f64 / (points - 1) as f64;
         let cap = OutputCap { output: Output::DynamicLoad, max_variance: eps_rms * eps_rms };
-        let problem = BandProblem::with_options(car, road, comfort, settings, DampingFamily::Skyhook, Some(cap))?;
+        let problem = BandProblem::with_options(
+            car,
+            road,
+            comfort,
+            settings,
+            DampingFamily::Skyhook,
+            Some(cap),
+        )?;
         front.push(point(&optimizer.solve(&problem)?)?);
     }
     front.push(best_comfort);

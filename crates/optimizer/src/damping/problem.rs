@@ -10,14 +10,16 @@
 use core::convert::Infallible;
 
 use nalgebra::{DMatrix, DVector};
-use semiactive_quartercar::{Band, Damping, ModelError, Output, QuarterCar, RandomResponse, Road, VarianceGradient};
+use semiactive_quartercar::{
+    Band, Damping, ModelError, Output, QuarterCar, RandomResponse, Road, VarianceGradient,
+};
 
 use super::constraint::DampingConstraint;
 use super::error::DampingError;
 use super::settings::{BandPolicy, DampingSettings, RmsScope};
 use crate::sqp::{
-    Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient, NonlinearProgram, Objective,
-    ProblemSize,
+    Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient,
+    NonlinearProgram, Objective, ProblemSize,
 };
 
 /// The physical quantities of the problem at one `(c1, c2)`, with their gradients `d/dc1`,
@@ -37,7 +39,9 @@ pub struct Measurement {
 }
 
 /// Which damping laws the optimisation searches.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum DampingFamily {
     /// The modified skyhook law: `c1` and `c2` both free in `[0, c_max]`.
@@ -80,7 +84,12 @@ impl BandProblem {
     ///
     /// # Errors
     /// [`DampingError`] for invalid settings or model input.
-    pub fn new(car: &QuarterCar, road: &Road, policy: BandPolicy, settings: &DampingSettings) -> Result<Self, DampingError> {
+    pub fn new(
+        car: &QuarterCar,
+        road: &Road,
+        policy: BandPolicy,
+        settings: &DampingSettings,
+    ) -> Result<Self, DampingError> {
         Self::with_options(car, road, policy, settings, DampingFamily::Skyhook, None)
     }
 
@@ -97,14 +106,14 @@ impl BandProblem {
         cap: Option<OutputCap>,
     ) -> Result<Self, DampingError> {
         settings.validate()?;
-        if let Some(c) = cap {
-            if !(c.max_variance.is_finite() && c.max_variance > 0.0) {
-                return Err(DampingError::InvalidSetting {
-                    field: "cap.max_variance",
-                    value: c.max_variance,
-                    reason: "must be finite and > 0",
-                });
-            }
+        if let Some(c) = cap
+            && !(c.max_variance.is_finite() && c.max_variance > 0.0)
+        {
+            return Err(DampingError::InvalidSetting {
+                field: "cap.max_variance",
+                value: c.max_variance,
+                reason: "must be finite and > 0",
+            });
         }
         let active = policy
             .constraints
@@ -132,7 +141,9 @@ impl BandProblem {
         let centre = 0.5 * settings.c_max;
         let reference = p.measure(centre, centre)?.objective.value;
         if !(reference.is_finite() && reference > 0.0) {
-            return Err(DampingError::Solver(format!("objective scale {reference} at the box centre")));
+            return Err(DampingError::Solver(format!(
+                "objective scale {reference} at the box centre"
+            )));
         }
         p.objective_scale = reference;
         Ok(p)
@@ -168,8 +179,10 @@ impl BandProblem {
     pub fn cap_margin(&self, m: &Measurement) -> Option<(f64, [f64; 2])> {
         let cap = self.cap?;
         let v = m.capped?;
-        let _ = cap.output;
-        Some((1.0 - v.value / cap.max_variance, [-v.d_c1 / cap.max_variance, -v.d_c2 / cap.max_variance]))
+        Some((
+            1.0 - v.value / cap.max_variance,
+            [-v.d_c1 / cap.max_variance, -v.d_c2 / cap.max_variance],
+        ))
     }
 
     /// Number of inequality rows: the constraints in force, plus the cap.
@@ -207,7 +220,11 @@ impl BandProblem {
         let q = Self::quantity(m, c);
         let limit = self.limit(c);
         let sign = if c == DampingConstraint::ForceMin { 1.0 } else { -1.0 };
-        let value = if c == DampingConstraint::ForceMin { q.value / limit - 1.0 } else { 1.0 - q.value / limit };
+        let value = if c == DampingConstraint::ForceMin {
+            q.value / limit - 1.0
+        } else {
+            1.0 - q.value / limit
+        };
         (value, [sign * q.d_c1 / limit, sign * q.d_c2 / limit])
     }
 
@@ -259,7 +276,8 @@ impl BandProblem {
                 out.objective = f;
                 out.gradient[0] = g[0];
                 out.gradient[1] = g[1];
-                let rows = self.active.iter().map(|&c| self.margin(&m, c)).chain(self.cap_margin(&m));
+                let rows =
+                    self.active.iter().map(|&c| self.margin(&m, c)).chain(self.cap_margin(&m));
                 for (i, (value, grad)) in rows.enumerate() {
                     out.inequalities[i] = value;
                     out.inequality_jacobian[(i, 0)] = grad[0] * self.c_max;
@@ -313,7 +331,11 @@ impl Constraints for BandProblem {
 }
 
 impl ConstraintJacobian for BandProblem {
-    fn inequality_jacobian(&self, x: &DVector<f64>, jacobian: &mut DMatrix<f64>) -> Result<(), Infallible> {
+    fn inequality_jacobian(
+        &self,
+        x: &DVector<f64>,
+        jacobian: &mut DMatrix<f64>,
+    ) -> Result<(), Infallible> {
         jacobian.copy_from(&self.evaluation_at(x).inequality_jacobian);
         Ok(())
     }
@@ -331,7 +353,12 @@ impl Bounds for BandProblem {
 
 impl NonlinearProgram for BandProblem {
     /// One model evaluation for everything (values and derivatives come together).
-    fn evaluate(&self, x: &DVector<f64>, _request: EvaluationRequest, out: &mut Evaluation) -> Result<(), Infallible> {
+    fn evaluate(
+        &self,
+        x: &DVector<f64>,
+        _request: EvaluationRequest,
+        out: &mut Evaluation,
+    ) -> Result<(), Infallible> {
         self.fill(x, out);
         Ok(())
     }
@@ -346,7 +373,8 @@ mod tests {
     fn derivatives_of_the_scaled_problem_match_differences() {
         let settings = DampingSettings::default();
         let policy = BandPolicy { constraints: ConstraintSet::ALL, ..BandPolicy::PAPER[1] };
-        let p = BandProblem::new(&QuarterCar::default(), &Road::rough(), policy, &settings).unwrap();
+        let p =
+            BandProblem::new(&QuarterCar::default(), &Road::rough(), policy, &settings).unwrap();
         let x = DVector::from_vec(vec![0.3, 0.6]);
         let e = p.evaluation_at(&x);
         let h = 1e-6;
@@ -358,11 +386,19 @@ mod tests {
             let (ep, em) = (p.evaluation_at(&xp), p.evaluation_at(&xm));
             assert_eq!(ep.inequalities.len(), p.active.len());
             let fd = (ep.objective - em.objective) / (2.0 * h);
-            assert!((fd - e.gradient[j]).abs() < 1e-6 * (1.0 + fd.abs()), "objective d/dx{j}: {fd} vs {}", e.gradient[j]);
+            assert!(
+                (fd - e.gradient[j]).abs() < 1e-6 * (1.0 + fd.abs()),
+                "objective d/dx{j}: {fd} vs {}",
+                e.gradient[j]
+            );
             for i in 0..p.active.len() {
                 let fd = (ep.inequalities[i] - em.inequalities[i]) / (2.0 * h);
                 let an = e.inequality_jacobian[(i, j)];
-                assert!((fd - an).abs() < 1e-6 * (1.0 + fd.abs()), "{:?} d/dx{j}: {fd} vs {an}", p.active[i]);
+                assert!(
+                    (fd - an).abs() < 1e-6 * (1.0 + fd.abs()),
+                    "{:?} d/dx{j}: {fd} vs {an}",
+                    p.active[i]
+                );
             }
         }
         // undamped point is NaN, not a panic

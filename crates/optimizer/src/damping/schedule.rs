@@ -23,7 +23,10 @@ pub struct NamedRoad {
 impl NamedRoad {
     /// The paper's three roads (Table 2).
     pub fn paper() -> Vec<NamedRoad> {
-        Road::paper_roads().into_iter().map(|(name, road)| NamedRoad { name: name.to_string(), road }).collect()
+        Road::paper_roads()
+            .into_iter()
+            .map(|(name, road)| NamedRoad { name: name.to_string(), road })
+            .collect()
     }
 }
 
@@ -68,7 +71,9 @@ impl DampingSchedule {
         mut progress: impl FnMut(usize, usize),
     ) -> Result<Self, DampingError> {
         if roads.is_empty() || policies.is_empty() {
-            return Err(DampingError::Shape("a schedule needs at least one road and one band".into()));
+            return Err(DampingError::Shape(
+                "a schedule needs at least one road and one band".into(),
+            ));
         }
         let mut optimizer = BandOptimizer::new(settings.clone())?;
         let total = roads.len() * policies.len();
@@ -81,7 +86,13 @@ impl DampingSchedule {
             }
             cells.push(row);
         }
-        Ok(Self { car: *car, settings: settings.clone(), roads: roads.to_vec(), policies: policies.to_vec(), cells })
+        Ok(Self {
+            car: *car,
+            settings: settings.clone(),
+            roads: roads.to_vec(),
+            policies: policies.to_vec(),
+            cells,
+        })
     }
 
     /// The paper's schedule: Table 1 car, Table 2 roads, the four bands of section 4.
@@ -110,7 +121,10 @@ impl DampingSchedule {
     /// Every cell whose constraints cannot be met: `(road, band, cell)`.
     pub fn infeasible_cells(&self) -> impl Iterator<Item = (usize, usize, &BandOptimum)> {
         self.cells.iter().enumerate().flat_map(|(r, row)| {
-            row.iter().enumerate().filter(|(_, c)| c.status == BandStatus::Infeasible).map(move |(b, c)| (r, b, c))
+            row.iter()
+                .enumerate()
+                .filter(|(_, c)| c.status == BandStatus::Infeasible)
+                .map(move |(b, c)| (r, b, c))
         })
     }
 
@@ -130,7 +144,8 @@ impl DampingSchedule {
     pub fn from_json(text: &str) -> Result<Self, DampingError> {
         let s: Self = serde_json::from_str(text).map_err(|e| DampingError::Shape(e.to_string()))?;
         s.settings.validate()?;
-        if s.cells.len() != s.roads.len() || s.cells.iter().any(|row| row.len() != s.policies.len()) {
+        if s.cells.len() != s.roads.len() || s.cells.iter().any(|row| row.len() != s.policies.len())
+        {
             return Err(DampingError::Shape(format!(
                 "cells must be {} roads x {} bands",
                 s.roads.len(),
@@ -146,7 +161,9 @@ impl DampingSchedule {
     /// [`DampingError::Shape`] if the schedule is not `ROADS x BANDS`, or its bands do not tile
     /// the frequency axis from 0 Hz upwards (the controller's bands are contiguous and the last
     /// is open).
-    pub fn to_controller<const ROADS: usize, const BANDS: usize>(&self) -> Result<Schedule<ROADS, BANDS>, DampingError> {
+    pub fn to_controller<const ROADS: usize, const BANDS: usize>(
+        &self,
+    ) -> Result<Schedule<ROADS, BANDS>, DampingError> {
         if self.roads.len() != ROADS || self.policies.len() != BANDS {
             return Err(DampingError::Shape(format!(
                 "schedule is {} x {}, the controller table {ROADS} x {BANDS}",
@@ -157,7 +174,10 @@ impl DampingSchedule {
         for (j, p) in self.policies.iter().enumerate() {
             let next = self.policies.get(j + 1).map_or(f64::INFINITY, |q| q.band.f1_hz());
             if (j == 0 && p.band.f1_hz() != 0.0) || p.band.f2_hz() != next {
-                return Err(DampingError::Shape(format!("band {} does not tile the axis for the controller", p.band)));
+                return Err(DampingError::Shape(format!(
+                    "band {} does not tile the axis for the controller",
+                    p.band
+                )));
             }
         }
         let cells = core::array::from_fn(|r| {
@@ -210,7 +230,10 @@ impl DampingSchedule {
     }
 
     fn export(&self, what: Export<'_>) -> Result<String, DampingError> {
-        fn with<const R: usize, const B: usize>(s: &DampingSchedule, what: Export<'_>) -> Result<String, DampingError> {
+        fn with<const R: usize, const B: usize>(
+            s: &DampingSchedule,
+            what: Export<'_>,
+        ) -> Result<String, DampingError> {
             let table = s.to_controller::<R, B>()?;
             match what {
                 Export::Rust(name) => table.to_rust_source(name, "semiactive_controller"),
@@ -229,7 +252,9 @@ impl DampingSchedule {
                     6 => with::<$r, 6>(self, what),
                     7 => with::<$r, 7>(self, what),
                     8 => with::<$r, 8>(self, what),
-                    n => Err(DampingError::Shape(format!("export supports up to 8 bands, not {n}"))),
+                    n => {
+                        Err(DampingError::Shape(format!("export supports up to 8 bands, not {n}")))
+                    }
                 }
             };
         }

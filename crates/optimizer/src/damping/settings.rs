@@ -39,10 +39,26 @@ impl BandPolicy {
     /// (24)); ride comfort 4-8 Hz (`sprung_accel`, (23)-(26)); road holding 8-12 Hz
     /// (`dynamic_load`, (23)-(26)); noise and harshness 12+ Hz (`sprung_accel`, (23)-(26)).
     pub const PAPER: [BandPolicy; 4] = [
-        BandPolicy { band: Band::PAPER[0], objective: Output::SprungAccel, constraints: ConstraintSet::FORCES },
-        BandPolicy { band: Band::PAPER[1], objective: Output::SprungAccel, constraints: ConstraintSet::ALL },
-        BandPolicy { band: Band::PAPER[2], objective: Output::DynamicLoad, constraints: ConstraintSet::ALL },
-        BandPolicy { band: Band::PAPER[3], objective: Output::SprungAccel, constraints: ConstraintSet::ALL },
+        BandPolicy {
+            band: Band::PAPER[0],
+            objective: Output::SprungAccel,
+            constraints: ConstraintSet::FORCES,
+        },
+        BandPolicy {
+            band: Band::PAPER[1],
+            objective: Output::SprungAccel,
+            constraints: ConstraintSet::ALL,
+        },
+        BandPolicy {
+            band: Band::PAPER[2],
+            objective: Output::DynamicLoad,
+            constraints: ConstraintSet::ALL,
+        },
+        BandPolicy {
+            band: Band::PAPER[3],
+            objective: Output::SprungAccel,
+            constraints: ConstraintSet::ALL,
+        },
     ];
 
     /// The paper's policy for the band whose edges match `band`, or the comfort objective with

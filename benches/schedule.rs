@@ -1,0 +1,40 @@
+//! Criterion benchmarks of the damping optimisation (issue 4 targets: one band solve < 1 ms; the
+//! whole 3 x 4 schedule with multi-start < 10 ms).
+//!
+//! Run: `cargo bench --bench schedule`
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use semiactive::optimizer::damping::{
+    BandOptimizer, BandPolicy, DampingSchedule, DampingSettings, NamedRoad,
+};
+use semiactive::quartercar::{QuarterCar, Road};
+
+fn benches(c: &mut Criterion) {
+    let car = QuarterCar::default();
+    let settings = DampingSettings::default();
+    let roads = NamedRoad::paper();
+    let mut g = c.benchmark_group("damping");
+    g.bench_function("one band solve (rough, 4-8 Hz, 3 starts)", |b| {
+        let mut opt = BandOptimizer::new(settings.clone()).unwrap();
+        b.iter(|| {
+            opt.optimize(black_box(&car), black_box(&Road::rough()), BandPolicy::PAPER[1]).unwrap()
+        })
+    });
+    g.bench_function("paper schedule (3 roads x 4 bands, multi-start)", |b| {
+        b.iter(|| {
+            DampingSchedule::optimize(
+                black_box(&car),
+                black_box(&roads),
+                &BandPolicy::PAPER,
+                &settings,
+            )
+            .unwrap()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(schedule, benches);
+criterion_main!(schedule);
