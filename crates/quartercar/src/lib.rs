@@ -41,3 +41,6 @@ pub use variance::{
     RandomResponse, VarianceGradient, variance, variance_gradient, variance_gradients, variances,
 };
 pub use vehicle::{GRAVITY, QuarterCar, QuarterCarFields};
+
+pub mod observer;
+pub mod simulation;
