@@ -1,6 +1,6 @@
 """Typed interface of the native module ``semiactive._native`` (checked by mypy.stubtest)."""
 
-from typing import Mapping, Optional, Tuple, Union, final, overload
+from typing import Any, Callable, List, Mapping, Optional, Tuple, Union, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -10,6 +10,7 @@ _FloatOrArray = Union[float, NDArray[np.float64]]
 
 __all__ = [
     "BandError",
+    "BoundsError",
     "DampingError",
     "FrequencyError",
     "GRAVITY",
@@ -19,6 +20,7 @@ __all__ = [
     "QuarterCar",
     "Road",
     "SemiactiveError",
+    "SettingsError",
     "ShapeError",
     "SolverError",
     "UnknownNameError",
@@ -26,6 +28,7 @@ __all__ = [
     "check_band",
     "frequency_response",
     "output_unit",
+    "sqp_minimize",
     "variance",
     "variance_grad",
     "variances",
@@ -43,6 +46,8 @@ class BandError(SemiactiveError): ...
 class FrequencyError(SemiactiveError): ...
 class UnknownNameError(SemiactiveError): ...
 class ShapeError(SemiactiveError): ...
+class BoundsError(SemiactiveError): ...
+class SettingsError(SemiactiveError): ...
 class SolverError(RuntimeError): ...
 
 @final
@@ -179,3 +184,14 @@ def frequency_response(
 ) -> NDArray[np.complex128]: ...
 def output_unit(output: str) -> str: ...
 def check_band(band: _Band = None) -> Tuple[float, Optional[float]]: ...
+def sqp_minimize(
+    fun: Callable[[NDArray[np.float64]], Any],
+    x0: ArrayLike,
+    jac: Any,
+    lower: List[float],
+    upper: List[float],
+    ineq: List[Tuple[Callable[[NDArray[np.float64]], Any], Optional[Callable[[NDArray[np.float64]], Any]]]],
+    eq: List[Tuple[Callable[[NDArray[np.float64]], Any], Optional[Callable[[NDArray[np.float64]], Any]]]],
+    tol: float,
+    maxiter: int,
+) -> dict[str, Any]: ...

@@ -7,6 +7,7 @@
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use semiactive_optimizer::sqp::{SettingsError as SqpSettingsError, SolveError};
 use semiactive_quartercar::ModelError;
 
 create_exception!(
@@ -56,6 +57,19 @@ create_exception!(
 );
 create_exception!(
     semiactive._native,
+    BoundsError,
+    SemiactiveError,
+    "Invalid bounds of an optimisation: NaN, a lower bound of +inf, an upper bound of -inf, or a \
+     lower bound above its upper bound."
+);
+create_exception!(
+    semiactive._native,
+    SettingsError,
+    SemiactiveError,
+    "An invalid solver or optimisation setting (tol, maxiter, c_max, ...); the message names it."
+);
+create_exception!(
+    semiactive._native,
     SolverError,
     PyRuntimeError,
     "A numerical breakdown of a solver (not bad input)."
@@ -84,4 +98,24 @@ pub fn model_error_with(err: &ModelError, context: &str) -> PyErr {
 /// The Python exception for a [`ModelError`] (see [`model_error_with`]).
 pub fn model_error(err: ModelError) -> PyErr {
     model_error_with(&err, "")
+}
+
+/// The Python exception for an SQP [`SolveError`]; an aborted solve re-raises the callback's
+/// own exception unchanged.
+pub fn solve_error(err: SolveError<PyErr>) -> PyErr {
+    match err {
+        SolveError::Aborted(e) => e,
+        SolveError::Dimension { .. } | SolveError::NoVariables => {
+            ShapeError::new_err(err.to_string())
+        }
+        SolveError::NonFiniteStart { .. } => ParameterError::new_err(err.to_string()),
+        SolveError::InvalidBound { .. } | SolveError::InvertedBounds { .. } => {
+            BoundsError::new_err(err.to_string())
+        }
+    }
+}
+
+/// The Python exception for invalid SQP settings.
+pub fn sqp_settings_error(err: SqpSettingsError) -> PyErr {
+    SettingsError::new_err(err.to_string())
 }

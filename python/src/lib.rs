@@ -7,6 +7,7 @@ mod args;
 mod broadcast;
 mod errors;
 mod frequency_response;
+mod minimize;
 mod repr;
 mod road;
 mod variance;
@@ -22,11 +23,13 @@ mod _native {
 
     #[pymodule_export]
     use crate::errors::{
-        BandError, DampingError, FrequencyError, ParameterError, SemiactiveError, ShapeError,
-        SolverError, UnknownNameError,
+        BandError, BoundsError, DampingError, FrequencyError, ParameterError, SemiactiveError,
+        SettingsError, ShapeError, SolverError, UnknownNameError,
     };
     #[pymodule_export]
     use crate::frequency_response::frequency_response;
+    #[pymodule_export]
+    use crate::minimize::sqp_minimize;
     #[pymodule_export]
     use crate::road::PyRoad;
     #[pymodule_export]
