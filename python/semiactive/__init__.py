@@ -39,6 +39,7 @@ from semiactive._native import (
     variance_grad,
     variances,
 )
+from semiactive.damping import DampingResult, Schedule, baselines, optimize_band, schedule
 from semiactive.optimize import OptimizeResult, minimize
 
 __all__ = [
@@ -48,20 +49,25 @@ __all__ = [
     "BandError",
     "BoundsError",
     "DampingError",
+    "DampingResult",
     "FrequencyError",
     "ParameterError",
     "QuarterCar",
     "Road",
     "OptimizeResult",
+    "Schedule",
     "SemiactiveError",
     "SettingsError",
     "ShapeError",
     "SolverError",
     "UnknownNameError",
     "__version__",
+    "baselines",
     "frequency_response",
     "minimize",
+    "optimize_band",
     "output_unit",
+    "schedule",
     "variance",
     "variance_grad",
     "variances",

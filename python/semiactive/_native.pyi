@@ -12,6 +12,7 @@ __all__ = [
     "BandError",
     "BoundsError",
     "DampingError",
+    "DampingResult",
     "FrequencyError",
     "GRAVITY",
     "OUTPUTS",
@@ -19,15 +20,21 @@ __all__ = [
     "ParameterError",
     "QuarterCar",
     "Road",
+    "Schedule",
     "SemiactiveError",
     "SettingsError",
     "ShapeError",
     "SolverError",
     "UnknownNameError",
     "__version__",
+    "baselines",
     "check_band",
+    "damping_defaults",
     "frequency_response",
+    "optimize_band",
+    "optimize_schedule",
     "output_unit",
+    "paper_policy",
     "sqp_minimize",
     "variance",
     "variance_grad",
@@ -195,3 +202,114 @@ def sqp_minimize(
     tol: float,
     maxiter: int,
 ) -> dict[str, Any]: ...
+
+@final
+class DampingResult:
+    @property
+    def c1(self) -> float: ...
+    @property
+    def c2(self) -> float: ...
+    @property
+    def objective(self) -> float: ...
+    @property
+    def objective_rms(self) -> float: ...
+    @property
+    def objective_output(self) -> str: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def message(self) -> str: ...
+    @property
+    def feasible(self) -> bool: ...
+    @property
+    def constraints(self) -> dict[str, dict[str, Any]]: ...
+    @property
+    def violated(self) -> list[str]: ...
+    @property
+    def band(self) -> Tuple[float, Optional[float]]: ...
+    @property
+    def road(self) -> Road: ...
+    @property
+    def speed(self) -> float: ...
+    @property
+    def on_bounds(self) -> Tuple[str, str]: ...
+    @property
+    def nit(self) -> int: ...
+    @property
+    def nfev(self) -> int: ...
+    @property
+    def starts(self) -> int: ...
+    def __eq__(self, value: object, /) -> bool: ...
+
+@final
+class Schedule:
+    @property
+    def cells(self) -> list[list[DampingResult]]: ...
+    @property
+    def roads(self) -> list[Tuple[str, Road]]: ...
+    @property
+    def bands(self) -> list[Tuple[float, Optional[float]]]: ...
+    @property
+    def objectives(self) -> list[str]: ...
+    @property
+    def car(self) -> QuarterCar: ...
+    @property
+    def speed(self) -> float: ...
+    @property
+    def settings(self) -> dict[str, Any]: ...
+    @property
+    def c1(self) -> NDArray[np.float64]: ...
+    @property
+    def c2(self) -> NDArray[np.float64]: ...
+    def lookup(self, road: Union[str, int], band_index: int) -> Tuple[float, float]: ...
+    def infeasible_cells(self) -> list[Tuple[str, int]]: ...
+    def to_json(self) -> str: ...
+    @staticmethod
+    def from_json(text: str) -> Schedule: ...
+    def to_rust(self, const_name: str = "SCHEDULE") -> str: ...
+    def to_c(self, prefix: str = "semiactive") -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[str]]: ...
+
+def optimize_band(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    band: _Band,
+    objective: Optional[str] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    constraints: Optional[List[str]] = None,
+    seed_grid: int = 7,
+    starts: int = 3,
+) -> DampingResult: ...
+def optimize_schedule(
+    car: QuarterCar,
+    roads: List[Tuple[str, Road]],
+    speed: float,
+    bands: Optional[List[Tuple[float, Optional[float]]]] = None,
+    objective: Optional[str] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    constraints: Optional[List[str]] = None,
+    seed_grid: int = 7,
+    starts: int = 3,
+    progress: Optional[Callable[[int, int], Any]] = None,
+) -> Schedule: ...
+def baselines(
+    car: QuarterCar,
+    road: Road,
+    speed: float = 20.0,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    seed_grid: int = 7,
+    starts: int = 3,
+) -> dict[str, Any]: ...
+def damping_defaults() -> dict[str, Any]: ...
+def paper_policy(band: _Band = None) -> Tuple[str, list[str]]: ...

@@ -7,6 +7,7 @@
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use semiactive_optimizer::damping::DampingError as RustDampingError;
 use semiactive_optimizer::sqp::{SettingsError as SqpSettingsError, SolveError};
 use semiactive_quartercar::ModelError;
 
@@ -118,4 +119,17 @@ pub fn solve_error(err: SolveError<PyErr>) -> PyErr {
 /// The Python exception for invalid SQP settings.
 pub fn sqp_settings_error(err: SqpSettingsError) -> PyErr {
     SettingsError::new_err(err.to_string())
+}
+
+/// The Python exception for a damping-optimisation error.
+pub fn damping_error(err: RustDampingError) -> PyErr {
+    match err {
+        RustDampingError::Model(m) => model_error(m),
+        RustDampingError::InvalidSetting { .. } | RustDampingError::Sqp(_) => {
+            SettingsError::new_err(err.to_string())
+        }
+        RustDampingError::UnknownName { .. } => UnknownNameError::new_err(err.to_string()),
+        RustDampingError::Shape(_) => ShapeError::new_err(err.to_string()),
+        RustDampingError::Solver(_) => SolverError::new_err(err.to_string()),
+    }
 }

@@ -5,6 +5,7 @@
 
 mod args;
 mod broadcast;
+mod damping;
 mod errors;
 mod frequency_response;
 mod minimize;
@@ -21,6 +22,11 @@ mod _native {
     use pyo3::prelude::*;
     use semiactive_quartercar::{Band, GRAVITY, Output};
 
+    #[pymodule_export]
+    use crate::damping::{
+        PyDampingResult, PySchedule, baselines, damping_defaults, optimize_band, optimize_schedule,
+        paper_policy,
+    };
     #[pymodule_export]
     use crate::errors::{
         BandError, BoundsError, DampingError, FrequencyError, ParameterError, SemiactiveError,

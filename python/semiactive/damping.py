@@ -1,0 +1,128 @@
+"""The paper's damping optimisation: one band (:func:`optimize_band`, native) and the whole
+schedule of roads x bands (:func:`schedule`).
+
+For each road and band of road-excitation frequency, the coefficients ``(c1, c2)`` [Ns/m] of the
+modified skyhook law ``u = c1 (zs' - zu') + c2 zs'`` that minimise a band variance (sprung-mass
+acceleration for comfort, dynamic tyre load for road holding in 8-12 Hz) subject to the RMS
+damper-force limits (23)-(24), the rattle space (25) and the tyre deflection (26), over the box
+``[0, c_max]^2``; solved by a grid-seeded multi-start SQP in Rust with the GIL released.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
+
+from semiactive._native import (
+    DampingResult,
+    baselines,
+    QuarterCar,
+    Road,
+    Schedule,
+    damping_defaults,
+    optimize_band,
+    optimize_schedule,
+    paper_policy,
+)
+from semiactive.progress import Progress
+
+RoadSpec = Union[str, Road, Tuple[str, Road]]
+BandTuple = Tuple[float, Optional[float]]
+
+__all__ = [
+    "DampingResult",
+    "Schedule",
+    "baselines",
+    "damping_defaults",
+    "normalise_roads",
+    "optimize_band",
+    "paper_policy",
+    "schedule",
+]
+
+
+def normalise_roads(roads: Optional[Sequence[RoadSpec]]) -> List[Tuple[str, Road]]:
+    """``(name, Road)`` pairs from names (``"asphalt"``, ``"C"``, ... via Road.preset), Road
+    objects (named by their repr) or pairs; None gives the paper's three roads."""
+    if roads is None:
+        return list(Road.paper_roads())
+    if isinstance(roads, (str, Road)):
+        roads = [roads]
+    out: List[Tuple[str, Road]] = []
+    for item in roads:
+        if isinstance(item, str):
+            out.append((item, Road.preset(item)))
+        elif isinstance(item, Road):
+            out.append((repr(item), item))
+        elif isinstance(item, tuple) and len(item) == 2 and isinstance(item[1], Road):
+            out.append((str(item[0]), item[1]))
+        else:
+            raise TypeError(f"a road must be a name, a Road or a (name, Road) pair, got {item!r}")
+    return out
+
+
+def schedule(
+    car: Optional[QuarterCar] = None,
+    roads: Optional[Sequence[RoadSpec]] = None,
+    speed: float = 20.0,
+    bands: Optional[Sequence[BandTuple]] = None,
+    objective: Optional[str] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    constraints: Optional[Sequence[str]] = None,
+    seed_grid: int = 7,
+    starts: int = 3,
+    progress: Union[None, bool, Callable[[int, int], Any]] = None,
+) -> Schedule:
+    """The optimal damping of every road (rows) and band (columns).
+
+    Args:
+        car: the vehicle (paper Table 1 if None).
+        roads: road names, Road objects or (name, Road) pairs (the paper's three if None).
+        speed: vehicle speed [m/s] (the paper does not state it; default 20).
+        bands: (f1_hz, f2_hz) pairs [Hz], f2_hz None for infinity (the paper's four if None).
+        objective, constraints: override the paper's choice for every band (None: the
+            paper's per band, see :func:`paper_policy`).
+        fd_max, fd_min, c_max, constraint_rms, seed_grid, starts: as in
+            :func:`optimize_band` (fd_max=inf / fd_min=0 switch the force limits off).
+        progress: True shows a progress line on stderr; a callable is called as
+            ``progress(done, total)`` after each cell.
+
+    Returns:
+        A :class:`Schedule` (infeasible cells are a status, not an error).
+    """
+    pairs = normalise_roads(roads)
+    callback: Optional[Callable[[int, int], Any]]
+    display: Optional[Progress] = None
+    if progress is True:
+        n_bands = len(bands) if bands is not None else 4
+        display = Progress(len(pairs) * n_bands, "schedule")
+
+        def callback(done: int, total: int) -> None:
+            assert display is not None
+            display.advance(done - display.done)
+
+    elif progress is None or progress is False:
+        callback = None
+    else:
+        callback = progress
+    try:
+        return optimize_schedule(
+            QuarterCar() if car is None else car,
+            pairs,
+            speed,
+            None if bands is None else [(b[0], b[1]) for b in bands],
+            objective,
+            fd_max,
+            fd_min,
+            c_max,
+            constraint_rms,
+            None if constraints is None else list(constraints),
+            seed_grid,
+            starts,
+            callback,
+        )
+    finally:
+        if display is not None:
+            display.finish()

@@ -1,0 +1,549 @@
+//! `optimize_band`, `optimize_schedule` and the classes `DampingResult` and `Schedule`: the
+//! paper's damping optimisation (`semiactive_optimizer::damping`).
+
+use numpy::PyArray2;
+use numpy::ndarray::Array2;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use semiactive_optimizer::damping::{
+    BandOptimum, BandPolicy, BandStatus, Baselines, BoundSide, ConstraintSet, DampingConstraint,
+    DampingSchedule, DampingSettings, NamedRoad, RmsScope,
+};
+use semiactive_quartercar::Band;
+
+use crate::args;
+use crate::errors::{SettingsError, damping_error};
+use crate::repr::float_repr;
+use crate::road::PyRoad;
+use crate::vehicle::PyQuarterCar;
+
+/// The settings of a damping optimisation from the keyword arguments, validated.
+#[allow(clippy::too_many_arguments)] // one per setting
+fn settings(
+    speed: f64,
+    fd_max: f64,
+    fd_min: f64,
+    c_max: f64,
+    constraint_rms: &str,
+    seed_grid: usize,
+    starts: usize,
+) -> PyResult<DampingSettings> {
+    let scope = match constraint_rms {
+        "full" => RmsScope::FullBand,
+        "band" => RmsScope::Band,
+        other => {
+            return Err(SettingsError::new_err(format!(
+                "constraint_rms must be \"full\" or \"band\", got {other:?}"
+            )));
+        }
+    };
+    let s = DampingSettings {
+        speed,
+        fd_max,
+        fd_min,
+        c_max,
+        constraint_rms: scope,
+        seed_grid,
+        starts,
+        ..DampingSettings::default()
+    };
+    s.validate().map_err(damping_error)?;
+    Ok(s)
+}
+
+/// The policy of one band: the paper's objective and constraints for it unless overridden.
+fn policy(
+    band: Band,
+    objective: Option<&str>,
+    constraints: Option<&[String]>,
+) -> PyResult<BandPolicy> {
+    let mut p = BandPolicy::paper_for(band);
+    if let Some(name) = objective {
+        p.objective = args::output(name)?;
+    }
+    if let Some(names) = constraints {
+        let list = names
+            .iter()
+            .map(|n| n.parse::<DampingConstraint>().map_err(damping_error))
+            .collect::<PyResult<Vec<_>>>()?;
+        p.constraints = ConstraintSet::of(&list);
+    }
+    Ok(p)
+}
+
+fn status_name(s: BandStatus) -> &'static str {
+    match s {
+        BandStatus::Unsolved => "unsolved",
+        BandStatus::Optimal => "optimal",
+        BandStatus::Infeasible => "infeasible",
+        BandStatus::NotConverged => "not_converged",
+    }
+}
+
+fn side_name(s: BoundSide) -> &'static str {
+    match s {
+        BoundSide::Interior => "",
+        BoundSide::Lower => "lower",
+        BoundSide::Upper => "upper",
+    }
+}
+
+/// The optimal damping of one band: c1, c2 [Ns/m], the objective variance there and how every
+/// constraint stands.
+///
+/// Attributes: c1, c2 [Ns/m]; objective (variance of objective_output over band, in that
+/// output's unit squared); objective_output; status ("optimal", "infeasible": no damping meets the
+/// constraints, the least-violation point is given; "not_converged"); feasible; constraints
+/// (name -> {value, limit, margin, satisfied, active, unit}: RMS force [N] or RMS deflection [m]
+/// against its limit); violated (names); band (f1_hz, f2_hz or None); road; speed [m/s];
+/// on_bounds (c1, c2: "lower", "upper" or ""); nit (SQP iterations), nfev (model evaluations),
+/// starts.
+#[pyclass(name = "DampingResult", module = "semiactive._native", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyDampingResult {
+    inner: BandOptimum,
+}
+
+#[pymethods]
+impl PyDampingResult {
+    /// Relative-velocity coefficient c1 [Ns/m].
+    #[getter]
+    fn c1(&self) -> f64 {
+        self.inner.c1
+    }
+    /// Skyhook coefficient c2 [Ns/m].
+    #[getter]
+    fn c2(&self) -> f64 {
+        self.inner.c2
+    }
+    /// Variance of the objective output over the band at (c1, c2) (output unit squared).
+    #[getter]
+    fn objective(&self) -> f64 {
+        self.inner.objective
+    }
+    /// RMS of the objective output, sqrt(objective) (output unit).
+    #[getter]
+    fn objective_rms(&self) -> f64 {
+        self.inner.objective_rms()
+    }
+    /// The output whose band variance was minimised ("sprung_accel", "dynamic_load", ...).
+    #[getter]
+    fn objective_output(&self) -> &'static str {
+        self.inner.policy.objective.name()
+    }
+    /// "optimal", "infeasible" or "not_converged".
+    #[getter]
+    fn status(&self) -> &'static str {
+        status_name(self.inner.status)
+    }
+    /// A one-line description of the status.
+    #[getter]
+    fn message(&self) -> &'static str {
+        self.inner.status.message()
+    }
+    /// Whether every constraint in force holds.
+    #[getter]
+    fn feasible(&self) -> bool {
+        self.inner.feasible()
+    }
+    /// Each constraint in force: name -> {value, limit, margin, satisfied, active, unit}.
+    #[getter]
+    fn constraints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for c in &self.inner.constraints {
+            let e = PyDict::new(py);
+            e.set_item("value", c.value)?;
+            e.set_item("limit", c.limit)?;
+            e.set_item("margin", c.margin)?;
+            e.set_item("satisfied", c.satisfied)?;
+            e.set_item("active", c.active)?;
+            e.set_item("unit", c.constraint.unit())?;
+            d.set_item(c.constraint.name(), e)?;
+        }
+        Ok(d)
+    }
+    /// Names of the constraints that cannot be met (empty unless infeasible).
+    #[getter]
+    fn violated(&self) -> Vec<&'static str> {
+        self.inner.violated.iter().map(|c| c.name()).collect()
+    }
+    /// The band (f1_hz, f2_hz), f2_hz None for an open band.
+    #[getter]
+    fn band(&self) -> (f64, Option<f64>) {
+        args::band_tuple(self.inner.policy.band)
+    }
+    /// The road.
+    #[getter]
+    fn road(&self) -> PyRoad {
+        PyRoad { inner: self.inner.road }
+    }
+    /// Vehicle speed [m/s].
+    #[getter]
+    fn speed(&self) -> f64 {
+        self.inner.speed
+    }
+    /// Where (c1, c2) sit on the box [0, c_max]: "lower", "upper" or "" each.
+    #[getter]
+    fn on_bounds(&self) -> (&'static str, &'static str) {
+        (side_name(self.inner.on_bounds[0]), side_name(self.inner.on_bounds[1]))
+    }
+    /// SQP iterations, summed over the starts.
+    #[getter]
+    fn nit(&self) -> usize {
+        self.inner.iterations
+    }
+    /// Model evaluations, summed over the seeding grid and the starts.
+    #[getter]
+    fn nfev(&self) -> usize {
+        self.inner.function_evaluations
+    }
+    /// Number of SQP starts run.
+    #[getter]
+    fn starts(&self) -> usize {
+        self.inner.starts
+    }
+
+    fn __repr__(&self) -> String {
+        let (f1, f2) = args::band_tuple(self.inner.policy.band);
+        let f2 = f2.map_or("None".to_string(), float_repr);
+        format!(
+            "DampingResult(band=({}, {f2}), c1={:.6}, c2={:.6}, objective={:.6e}, status='{}')",
+            float_repr(f1),
+            self.inner.c1,
+            self.inner.c2,
+            self.inner.objective,
+            status_name(self.inner.status)
+        )
+    }
+}
+
+/// The optimal damping (c1, c2) [Ns/m] of one band for a car on a road at a speed: the paper's
+/// problem (section 4) solved globally over the box [0, c_max]^2 by a grid-seeded multi-start SQP.
+///
+/// optimize_band(car, road, speed, band, objective=None, fd_max=2000.0, fd_min=100.0,
+///               c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3)
+///
+/// band: (f1_hz, f2_hz) [Hz], f2_hz None for infinity (None: the full band). objective: the
+/// output whose band variance is minimised (None: the paper's choice, sprung_accel except
+/// dynamic_load for 8-12 Hz). constraints: names among "fd_max", "fd_min", "rattle_space",
+/// "tyre_deflection" (None: the paper's for the band). fd_max, fd_min: RMS damper force limits [N]
+/// of (23), (24); fd_max=inf or fd_min=0 switch them off. constraint_rms: "full" or "band"-limited
+/// RMS values in the constraints. The GIL is released while it runs.
+///
+/// Returns a DampingResult; an infeasible band is a status, not an error. Raises
+/// SettingsError, ParameterError, BandError, UnknownNameError for bad input.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, band, objective=None, fd_max=2000.0, fd_min=100.0,
+    c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3))]
+#[allow(clippy::too_many_arguments)] // the Python signature of the design page
+pub fn optimize_band(
+    py: Python<'_>,
+    car: PyRef<'_, PyQuarterCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    band: Option<&Bound<'_, PyAny>>,
+    objective: Option<&str>,
+    fd_max: f64,
+    fd_min: f64,
+    c_max: f64,
+    constraint_rms: &str,
+    constraints: Option<Vec<String>>,
+    seed_grid: usize,
+    starts: usize,
+) -> PyResult<PyDampingResult> {
+    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let p = policy(args::band(band)?, objective, constraints.as_deref())?;
+    let (car, road) = (car.inner, road.inner);
+    let inner = py
+        .detach(|| semiactive_optimizer::damping::optimize_band(&car, &road, p, &s))
+        .map_err(damping_error)?;
+    Ok(PyDampingResult { inner })
+}
+
+/// The optimal damping of every road and band: rows are roads, columns bands.
+///
+/// Attributes: cells (list of rows of DampingResult), roads ((name, Road) pairs), bands
+/// ((f1_hz, f2_hz) pairs), objectives (per band), car, speed [m/s], settings (dict), c1 and c2
+/// (numpy arrays roads x bands [Ns/m]). Methods: lookup(road, band_index) -> (c1, c2),
+/// infeasible_cells(), to_json(), Schedule.from_json(text), to_rust(const_name), to_c(prefix).
+#[pyclass(name = "Schedule", module = "semiactive._native", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PySchedule {
+    inner: DampingSchedule,
+}
+
+#[pymethods]
+impl PySchedule {
+    /// cells[road][band]: the DampingResult of every road and band.
+    #[getter]
+    fn cells(&self) -> Vec<Vec<PyDampingResult>> {
+        self.inner
+            .cells
+            .iter()
+            .map(|row| row.iter().map(|c| PyDampingResult { inner: c.clone() }).collect())
+            .collect()
+    }
+    /// The rows: (name, Road) pairs.
+    #[getter]
+    fn roads(&self) -> Vec<(String, PyRoad)> {
+        self.inner.roads.iter().map(|r| (r.name.clone(), PyRoad { inner: r.road })).collect()
+    }
+    /// The columns: bands (f1_hz, f2_hz) [Hz], f2_hz None for an open band.
+    #[getter]
+    fn bands(&self) -> Vec<(f64, Option<f64>)> {
+        self.inner.policies.iter().map(|p| args::band_tuple(p.band)).collect()
+    }
+    /// The objective output of each band.
+    #[getter]
+    fn objectives(&self) -> Vec<&'static str> {
+        self.inner.policies.iter().map(|p| p.objective.name()).collect()
+    }
+    /// The vehicle.
+    #[getter]
+    fn car(&self) -> PyQuarterCar {
+        PyQuarterCar { inner: self.inner.car }
+    }
+    /// Vehicle speed [m/s].
+    #[getter]
+    fn speed(&self) -> f64 {
+        self.inner.settings.speed
+    }
+    /// The settings: speed [m/s], fd_max, fd_min [N], c_max [Ns/m], constraint_rms, seed_grid,
+    /// starts.
+    #[getter]
+    fn settings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let s = &self.inner.settings;
+        let d = PyDict::new(py);
+        d.set_item("speed", s.speed)?;
+        d.set_item("fd_max", s.fd_max)?;
+        d.set_item("fd_min", s.fd_min)?;
+        d.set_item("c_max", s.c_max)?;
+        let scope = match s.constraint_rms {
+            RmsScope::FullBand => "full",
+            RmsScope::Band => "band",
+        };
+        d.set_item("constraint_rms", scope)?;
+        d.set_item("seed_grid", s.seed_grid)?;
+        d.set_item("starts", s.starts)?;
+        Ok(d)
+    }
+    /// c1 of every cell [Ns/m], a (roads, bands) array.
+    #[getter]
+    fn c1<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.table(py, |c| c.c1)
+    }
+    /// c2 of every cell [Ns/m], a (roads, bands) array.
+    #[getter]
+    fn c2<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.table(py, |c| c.c2)
+    }
+
+    /// (c1, c2) [Ns/m] of a road (its name or row index) and a band index. Raises
+    /// UnknownNameError for an unknown road name, IndexError for an index out of range.
+    fn lookup(&self, road: &Bound<'_, PyAny>, band_index: usize) -> PyResult<(f64, f64)> {
+        let r = self.road_index(road)?;
+        self.inner.lookup(r, band_index).ok_or_else(|| {
+            pyo3::exceptions::PyIndexError::new_err(format!(
+                "band_index {band_index} out of range (the schedule has {} bands)",
+                self.inner.policies.len()
+            ))
+        })
+    }
+
+    /// The cells whose constraints cannot be met, as (road name, band index) pairs.
+    fn infeasible_cells(&self) -> Vec<(String, usize)> {
+        self.inner
+            .infeasible_cells()
+            .map(|(r, b, _)| (self.inner.roads[r].name.clone(), b))
+            .collect()
+    }
+
+    /// The whole schedule (vehicle, settings, roads, bands, results) as JSON text.
+    fn to_json(&self) -> PyResult<String> {
+        self.inner.to_json().map_err(damping_error)
+    }
+
+    /// A schedule from the text of to_json(), validated. Raises ShapeError or SettingsError
+    /// naming what is wrong.
+    #[staticmethod]
+    fn from_json(text: &str) -> PyResult<Self> {
+        DampingSchedule::from_json(text).map(|inner| Self { inner }).map_err(damping_error)
+    }
+
+    /// Rust source defining `pub const <const_name>: semiactive_controller::Schedule<R, B>`
+    /// with this table (f32), for firmware. Needs bands that tile [0, inf) and at most 8 roads
+    /// and 8 bands; raises ShapeError otherwise.
+    #[pyo3(signature = (const_name="SCHEDULE"))]
+    fn to_rust(&self, const_name: &str) -> PyResult<String> {
+        self.inner.to_rust_source(const_name).map_err(damping_error)
+    }
+
+    /// A C header with this table, names prefixed by `prefix`. Same conditions as to_rust().
+    #[pyo3(signature = (prefix="semiactive"))]
+    fn to_c(&self, prefix: &str) -> PyResult<String> {
+        self.inner.to_c_header(prefix).map_err(damping_error)
+    }
+
+    fn __repr__(&self) -> String {
+        let bad = self.inner.infeasible_cells().count();
+        format!(
+            "Schedule({} roads x {} bands, speed={} m/s, {bad} infeasible cell(s))",
+            self.inner.roads.len(),
+            self.inner.policies.len(),
+            float_repr(self.inner.settings.speed)
+        )
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let from_json = slf.get_type().getattr("from_json")?;
+        Ok((from_json, (slf.get().inner.to_json().map_err(damping_error)?,)))
+    }
+}
+
+impl PySchedule {
+    fn table<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&BandOptimum) -> f64,
+    ) -> Bound<'py, PyArray2<f64>> {
+        let (r, b) = (self.inner.roads.len(), self.inner.policies.len());
+        let a = Array2::from_shape_fn((r, b), |(i, j)| f(&self.inner.cells[i][j]));
+        PyArray2::from_owned_array(py, a)
+    }
+
+    fn road_index(&self, road: &Bound<'_, PyAny>) -> PyResult<usize> {
+        if let Ok(name) = road.extract::<String>() {
+            return self.inner.road_index(&name).ok_or_else(|| {
+                let names: Vec<&str> = self.inner.roads.iter().map(|r| r.name.as_str()).collect();
+                crate::errors::UnknownNameError::new_err(format!(
+                    "unknown road {name:?}; this schedule has {}",
+                    names.join(", ")
+                ))
+            });
+        }
+        let i: usize = road.extract()?;
+        if i < self.inner.roads.len() {
+            Ok(i)
+        } else {
+            Err(pyo3::exceptions::PyIndexError::new_err(format!(
+                "road index {i} out of range (the schedule has {} roads)",
+                self.inner.roads.len()
+            )))
+        }
+    }
+}
+
+/// Optimises every (road, band) cell (see ``semiactive.schedule``): roads as (name, Road)
+/// pairs, bands as (f1_hz, f2_hz) pairs (None: the paper's four), the other settings as in
+/// optimize_band; progress(done, total) is called after each cell (an exception in it is
+/// re-raised at the end). The GIL is released while it runs.
+#[pyfunction]
+#[pyo3(signature = (car, roads, speed, bands=None, objective=None, fd_max=2000.0, fd_min=100.0,
+    c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3, progress=None))]
+#[allow(clippy::too_many_arguments)] // one per setting
+pub fn optimize_schedule(
+    py: Python<'_>,
+    car: PyRef<'_, PyQuarterCar>,
+    roads: Vec<(String, PyRef<'_, PyRoad>)>,
+    speed: f64,
+    bands: Option<&Bound<'_, PyList>>,
+    objective: Option<&str>,
+    fd_max: f64,
+    fd_min: f64,
+    c_max: f64,
+    constraint_rms: &str,
+    constraints: Option<Vec<String>>,
+    seed_grid: usize,
+    starts: usize,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<PySchedule> {
+    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let band_list: Vec<Band> = match bands {
+        None => Band::PAPER.to_vec(),
+        Some(list) => list.iter().map(|b| args::band(Some(&b))).collect::<PyResult<_>>()?,
+    };
+    let policies = band_list
+        .into_iter()
+        .map(|b| policy(b, objective, constraints.as_deref()))
+        .collect::<PyResult<Vec<_>>>()?;
+    let named: Vec<NamedRoad> =
+        roads.iter().map(|(name, r)| NamedRoad { name: name.clone(), road: r.inner }).collect();
+    let car = car.inner;
+    let mut callback_error: Option<PyErr> = None;
+    let result = py.detach(|| {
+        DampingSchedule::optimize_with_progress(&car, &named, &policies, &s, |done, total| {
+            if let (Some(cb), None) = (&progress, &callback_error) {
+                Python::attach(|py| {
+                    if let Err(e) = cb.bind(py).call1((done, total)) {
+                        callback_error = Some(e);
+                    }
+                });
+            }
+        })
+    });
+    if let Some(e) = callback_error {
+        return Err(e);
+    }
+    result.map(|inner| PySchedule { inner }).map_err(damping_error)
+}
+
+/// The defaults of the damping settings as the Rust crate defines them: speed [m/s], fd_max,
+/// fd_min [N], c_max [Ns/m], constraint_rms, seed_grid, starts.
+#[pyfunction]
+pub fn damping_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let s = DampingSettings::default();
+    let d = PyDict::new(py);
+    d.set_item("speed", s.speed)?;
+    d.set_item("fd_max", s.fd_max)?;
+    d.set_item("fd_min", s.fd_min)?;
+    d.set_item("c_max", s.c_max)?;
+    d.set_item(
+        "constraint_rms",
+        if s.constraint_rms == RmsScope::FullBand { "full" } else { "band" },
+    )?;
+    d.set_item("seed_grid", s.seed_grid)?;
+    d.set_item("starts", s.starts)?;
+    Ok(d)
+}
+
+/// The paper's objective output and constraints for a band (section 4): (objective,
+/// [constraint names]).
+#[pyfunction]
+#[pyo3(signature = (band=None))]
+pub fn paper_policy(
+    band: Option<&Bound<'_, PyAny>>,
+) -> PyResult<(&'static str, Vec<&'static str>)> {
+    let p = BandPolicy::paper_for(args::band(band)?);
+    Ok((p.objective.name(), p.constraints.iter().map(|c| c.name()).collect()))
+}
+
+/// The reference settings of a car on a road (paper Figures 5 and 6): the default passive
+/// coefficient 2 * 0.3 * sqrt(k ms) [Ns/m], the best passive damper (c2 = 0) and the "static
+/// optimal" semi-active (c1, c2), both optimised once over the full band for comfort with all
+/// four constraints. Settings as in optimize_band. Returns {"passive": float, "best_passive":
+/// DampingResult, "static_optimal": DampingResult}.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed=20.0, fd_max=2000.0, fd_min=100.0, c_max=4000.0,
+    constraint_rms="full", seed_grid=7, starts=3))]
+#[allow(clippy::too_many_arguments)] // one per setting
+pub fn baselines<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyQuarterCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    fd_max: f64,
+    fd_min: f64,
+    c_max: f64,
+    constraint_rms: &str,
+    seed_grid: usize,
+    starts: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let (car, road) = (car.inner, road.inner);
+    let b = py.detach(|| Baselines::compute(&car, &road, &s)).map_err(damping_error)?;
+    let d = PyDict::new(py);
+    d.set_item("passive", b.passive)?;
+    d.set_item("best_passive", PyDampingResult { inner: b.best_passive })?;
+    d.set_item("static_optimal", PyDampingResult { inner: b.static_optimal })?;
+    Ok(d)
+}
