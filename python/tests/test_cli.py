@@ -78,22 +78,52 @@ def test_variances_from_a_config_file(capsys, tmp_path: Path) -> None:  # type: 
     assert doc["tables"][0]["rows"][0]["values"] == want
 
 
-@pytest.mark.parametrize(
-    "argv, needs",
-    [
-        (["paper", "--out", "OUT"], "damping optimiser"),
-        (["schedule", "--out", "OUT"], "damping optimiser"),
-        (["simulate", "--out", "OUT"], "controller"),
-    ],
-)
-def test_commands_not_available_yet_exit_2(capsys, tmp_path: Path, argv, needs: str) -> None:  # type: ignore[no-untyped-def]
-    argv = [str(tmp_path / a) if a == "OUT" else a for a in argv]
-    code, out, err = run(capsys, argv)
+def test_simulate_is_not_available_yet_exit_2(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    code, out, err = run(capsys, ["simulate", "--out", str(tmp_path / "out")])
     assert code == 2
     assert out == ""
     assert err.count("\n") == 1
-    assert f"semiactive {argv[0]}: not available yet" in err and needs in err
+    assert "semiactive simulate: not available yet" in err and "controller" in err
     assert not any(tmp_path.iterdir()), "nothing may be written"
+
+
+def test_schedule_writes_json_rust_and_c(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    cfg = tmp_path / "car.json"
+    cfg.write_text(json.dumps({"vehicle": {"ms": 450.0}, "settings": {"speed": 25.0, "roads": ["asphalt", "E"],
+                                                                     "fd_max": 2500.0}}))
+    out = tmp_path / "out"
+    code, text, err = run(capsys, ["schedule", "--config", str(cfg), "--out", str(out), "--quiet"])
+    assert code == 0, err
+    assert sorted(p.name for p in out.iterdir()) == ["schedule.h", "schedule.json", "schedule.rs"]
+    got = sa.Schedule.from_json((out / "schedule.json").read_text())
+    want = sa.schedule(sa.QuarterCar(ms=450.0), roads=["asphalt", "E"], speed=25.0, fd_max=2500.0)
+    assert got == want
+    assert (out / "schedule.rs").read_text() == want.to_rust("SCHEDULE")
+    assert (out / "schedule.h").read_text() == want.to_c("semiactive")
+    assert "asphalt" in text and "E" in text and "Fd_max = 2500 N" in text
+    code, _, _ = run(capsys, ["schedule", "--out", str(tmp_path / "j"), "--format", "json", "--road", "rough", "--quiet"])
+    assert code == 0 and [p.name for p in (tmp_path / "j").iterdir()] == ["schedule.json"]
+
+
+def test_paper_writes_table_and_figures(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    pytest.importorskip("matplotlib")
+    out = tmp_path / "paper"
+    code, text, err = run(capsys, ["paper", "--out", str(out), "--quiet"])
+    assert code == 0, err
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["figure3.png", "figure5.png", "figure6.png", "schedule.json", "schedule_c1.png",
+                     "schedule_c2.png", "table4.txt"]
+    for n in names:
+        if n.endswith(".png"):
+            assert (out / n).read_bytes()[:4] == b"\x89PNG"
+    table = (out / "table4.txt").read_text()
+    assert "3544.7" in table and "317.6" in table  # the published values, side by side
+    sched = sa.Schedule.from_json((out / "schedule.json").read_text())
+    assert sched == sa.schedule()
+    for (name, _), row in zip(sched.roads, sched.cells):
+        for cell in row:
+            assert f"{cell.c1:9.1f} {cell.c2:9.1f}" in table
+    assert table.strip() in text
 
 
 @pytest.mark.parametrize(
@@ -108,6 +138,8 @@ def test_commands_not_available_yet_exit_2(capsys, tmp_path: Path, argv, needs: 
         (["variances", "--band", "x", "4"], "--band F1 must be a number"),
         (["variances", "--config", "/nonexistent/car.toml"], "cannot read"),
         (["schedule", "--kt", "0"], "kt must be positive"),
+        (["schedule", "--fd-min", "3000", "--fd-max", "2000", "--quiet"], "fd_min"),
+        (["schedule", "--constraint-rms", "band", "--c-max", "-1"], "c_max must be positive"),
         (["paper", "--out", "x", "--config", "/nonexistent/car.json"], "cannot read"),
         (["simulate", "--duration", "-1"], "--duration must be positive"),
     ],
@@ -149,7 +181,7 @@ def test_entry_points_run(tmp_path: Path, launcher: str) -> None:
     ok = subprocess.run(cmd + ["variances", "--road", "asphalt"], capture_output=True, text=True, cwd=tmp_path)
     assert ok.returncode == 0, ok.stderr
     assert "asphalt" in ok.stdout
-    na = subprocess.run(cmd + ["paper", "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=tmp_path)
+    na = subprocess.run(cmd + ["simulate", "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=tmp_path)
     assert na.returncode == 2 and "not available yet" in na.stderr
     bad = subprocess.run(cmd + ["variances", "--ms", "-1"], capture_output=True, text=True, cwd=tmp_path)
     assert bad.returncode == 1 and bad.stderr.count("\n") == 1

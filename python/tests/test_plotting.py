@@ -39,6 +39,21 @@ def test_frequency_response_figure(tmp_path: Path) -> None:
         plotting.frequency_response_figure(output="nope")
 
 
+def test_schedule_response_figure(tmp_path: Path) -> None:
+    car = sa.QuarterCar()
+    per_band = [(1000.0, 4000.0), (0.0, 4000.0), (4000.0, 0.0), (150.0, 4000.0)]
+    fig = plotting.schedule_response_figure(car, {"static": (500.0, 3000.0), "dynamic": per_band}, output="dynamic_load")
+    static, dynamic = fig.axes[0].get_lines()[:2]
+    f, y = dynamic.get_xdata(), dynamic.get_ydata()
+    for (lo, hi), (c1, c2) in zip(sa.PAPER_BANDS, per_band):
+        sel = (f >= lo) & (f < (np.inf if hi is None else hi))
+        np.testing.assert_allclose(y[sel], np.abs(sa.frequency_response(car, c1, c2, "dynamic_load", f[sel])))
+    np.testing.assert_allclose(static.get_ydata(), np.abs(sa.frequency_response(car, 500.0, 3000.0, "dynamic_load", static.get_xdata())))
+    _saved(fig, tmp_path / "fig6.png")
+    with pytest.raises(ValueError, match="one \\(c1, c2\\) per band"):
+        plotting.schedule_response_figure(car, {"x": per_band[:2]})
+
+
 def test_schedule_heatmap(tmp_path: Path) -> None:
     values = np.array([[3544.7, 1544.7, 4000.0, 873.95], [3573.9, 1689.8, 3913.2, 1558.6], [3596.1, 1506.2, 2356.8, 317.65]])
     mask = np.zeros_like(values, dtype=bool)

@@ -6,9 +6,10 @@ import argparse
 import json
 import math
 import sys
-from typing import Any, Dict, List, Optional, Tuple
+from pathlib import Path
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
-from semiactive._native import OUTPUTS, output_unit, variances as native_variances
+from semiactive._native import OUTPUTS, PAPER_BANDS, output_unit, variances as native_variances
 from semiactive.progress import track
 from semiactive.settings import BandTuple, Settings, load_settings
 
@@ -56,16 +57,157 @@ def _unavailable(command: str, needs: str) -> int:
     return EXIT_UNAVAILABLE
 
 
+def _schedule(s: Settings, quiet: bool, roads: Optional[List[Tuple[str, Any]]] = None) -> Any:
+    from semiactive._native import damping_defaults
+    from semiactive.damping import schedule as optimise
+
+    d = damping_defaults()
+    return optimise(
+        s.car,
+        roads=list(s.roads) if roads is None else roads,
+        speed=s.speed,
+        bands=list(s.bands),
+        fd_max=d["fd_max"] if s.fd_max is None else s.fd_max,
+        fd_min=d["fd_min"] if s.fd_min is None else s.fd_min,
+        c_max=s.c_max,
+        constraint_rms=s.constraint_rms,
+        progress=not quiet,
+    )
+
+
+def _band_label(band: Tuple[float, Optional[float]]) -> str:
+    f1, f2 = band
+    return f"{f1:g}+ Hz" if f2 is None else f"{f1:g}-{f2:g} Hz"
+
+
+def schedule_table(sched: Any) -> str:
+    """The schedule as text: c1, c2 [Ns/m] and status per road (rows) and band (columns)."""
+    bands = [_band_label(b) for b in sched.bands]
+    name_w = max(8, *(len(n) for n, _ in sched.roads))
+    head = f"{'road':<{name_w}}  " + "  ".join(f"{b:>24}" for b in bands)
+    sub = f"{'':<{name_w}}  " + "  ".join(f"{'c1':>8} {'c2':>8} {'status':>6}" for _ in bands)
+    lines = [head, sub]
+    for (name, _), row in zip(sched.roads, sched.cells):
+        cells = []
+        for c in row:
+            mark = {"optimal": "ok", "infeasible": "INFEAS", "not_converged": "NC"}.get(c.status, c.status)
+            cells.append(f"{c.c1:>8.1f} {c.c2:>8.1f} {mark:>6}")
+        lines.append(f"{name:<{name_w}}  " + "  ".join(cells))
+    return "\n".join(lines)
+
+
+def _settings_line(sched: Any) -> str:
+    st = sched.settings
+    return (
+        f"{sched.car!r} at {st['speed']:g} m/s; Fd_max = {st['fd_max']:g} N, Fd_min = "
+        f"{st['fd_min']:g} N, c in [0, {st['c_max']:g}] Ns/m, constraint RMS: {st['constraint_rms']}"
+    )
+
+
 def paper(args: argparse.Namespace) -> int:
-    """``semiactive paper --out DIR``: needs the damping optimiser (not in this build)."""
-    settings_from_args(args)
-    return _unavailable("paper", "the damping optimiser (optimize_band, schedule)")
+    """``semiactive paper --out DIR``: the paper's schedule (Table 4) side by side with the
+    published one, and Figures 3, 5 and 6, written into DIR."""
+    from semiactive.paper import TABLE4
+
+    s = settings_from_args(args)
+    if list(s.bands) != [tuple(b) for b in PAPER_BANDS]:
+        raise ValueError("paper: the comparison with Table 4 needs the paper's four bands")
+    out = Path(args.out)
+    roads = [(n, r) for n, r in s.roads if n in TABLE4] or list(s.roads)
+    sched = _schedule(s, args.quiet, roads)
+    out.mkdir(parents=True, exist_ok=True)
+    lines = [_settings_line(sched), "", "Table 4: optimal (c1, c2) [Ns/m], paper vs this reproduction", ""]
+    head = f"{'road':<9} {'band':<9} {'paper c1':>9} {'paper c2':>9} {'ours c1':>9} {'ours c2':>9}  status"
+    lines += [head, "-" * len(head)]
+    for (name, _), row in zip(sched.roads, sched.cells):
+        for j, cell in enumerate(row):
+            p = TABLE4.get(name)
+            pc1, pc2 = (f"{p[j][0]:9.1f}", f"{p[j][1]:9.1f}") if p else (f"{'-':>9}", f"{'-':>9}")
+            violated = f" (violates {', '.join(cell.violated)})" if cell.violated else ""
+            lines.append(
+                f"{name:<9} {_band_label(sched.bands[j]):<9} {pc1} {pc2} {cell.c1:9.1f} "
+                f"{cell.c2:9.1f}  {cell.status}{violated}"
+            )
+    text = "\n".join(lines)
+    print(text)
+    (out / "table4.txt").write_text(text + "\n")
+    (out / "schedule.json").write_text(sched.to_json() + "\n")
+    written = _paper_figures(sched, out)
+    print()
+    print(f"wrote {out / 'table4.txt'}, {out / 'schedule.json'}" + "".join(f", {w}" for w in written))
+    return 0
+
+
+def _paper_figures(sched: Any, out: Path) -> List[Path]:
+    from semiactive._native import baselines
+    from semiactive.plotting import (
+        frequency_response_figure,
+        schedule_heatmap,
+        schedule_response_figure,
+    )
+
+    st = sched.settings
+    written = []
+    fig = frequency_response_figure(sched.car, title="Figure 3: sprung-mass acceleration / road")
+    written.append(_save(fig, out / "figure3.png"))
+    name, road = sched.roads[0]
+    base = baselines(
+        sched.car, road, st["speed"], st["fd_max"], st["fd_min"], st["c_max"], st["constraint_rms"]
+    )
+    so = base["static_optimal"]
+    curves = {
+        f"passive (c = {base['passive']:.0f} Ns/m)": (base["passive"], 0.0),
+        f"static optimal ({so.c1:.0f}, {so.c2:.0f})": (so.c1, so.c2),
+        "dynamic optimal (schedule)": [(c.c1, c.c2) for c in sched.cells[0]],
+    }
+    for number, output in ((5, "sprung_accel"), (6, "dynamic_load")):
+        fig = schedule_response_figure(
+            sched.car, curves, sched.bands, output, title=f"Figure {number}: {output} / road, {name}"
+        )
+        written.append(_save(fig, out / f"figure{number}.png"))
+    names = [n for n, _ in sched.roads]
+    infeasible = [[c.status == "infeasible" for c in row] for row in sched.cells]
+    for coef in ("c1", "c2"):
+        fig = schedule_heatmap(
+            getattr(sched, coef), names, sched.bands, title=f"schedule: {coef} [Ns/m]",
+            colorbar_label=f"{coef} [Ns/m]", mask=infeasible,
+        )
+        written.append(_save(fig, out / f"schedule_{coef}.png"))
+    return written
+
+
+def _save(fig: Any, path: Path) -> Path:
+    fig.savefig(path, dpi=120)
+    return path
 
 
 def schedule(args: argparse.Namespace) -> int:
-    """``semiactive schedule``: needs the damping optimiser (not in this build)."""
-    settings_from_args(args)
-    return _unavailable("schedule", "the damping optimiser (optimize_band, schedule)")
+    """``semiactive schedule``: optimises the schedule of the settings and writes it as JSON,
+    Rust and/or C (``--format``) into ``--out``."""
+    s = settings_from_args(args)
+    out = Path(args.out)
+    sched = _schedule(s, args.quiet)
+    exports: Dict[str, Tuple[str, Callable[[], str]]] = {
+        "json": ("schedule.json", lambda: str(sched.to_json()) + "\n"),
+        "rust": ("schedule.rs", lambda: str(sched.to_rust("SCHEDULE"))),
+        "c": ("schedule.h", lambda: str(sched.to_c("semiactive"))),
+    }
+    chosen = list(exports) if args.format == "all" else [args.format]
+    texts = {k: exports[k][1]() for k in chosen}  # all exports checked before any file is written
+    print(_settings_line(sched))
+    print(schedule_table(sched))
+    bad = sched.infeasible_cells()
+    if bad:
+        cells = ", ".join(f"{r} {_band_label(sched.bands[b])}" for r, b in bad)
+        print(f"constraints cannot be met in: {cells} (least-violation damping given)")
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for k in chosen:
+        path = out / exports[k][0]
+        path.write_text(texts[k])
+        paths.append(str(path))
+    print("wrote " + ", ".join(paths))
+    return 0
 
 
 def simulate(args: argparse.Namespace) -> int:

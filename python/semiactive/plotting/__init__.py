@@ -7,12 +7,16 @@ matplotlib raises ImportError with the install hint. Each function returns a
 
 - :func:`frequency_response_figure`: |H(j 2 pi f)| of an output for several ``(c1, c2)``, with
   the paper's band edges (the paper's Figure 3; Figures 5 and 6 with schedule settings).
+- :func:`schedule_response_figure`: the same with one ``(c1, c2)`` per band (Figures 5, 6).
 - :func:`schedule_heatmap`: a value per road and band (e.g. the optimal ``c1`` of a schedule).
 - :func:`pareto_front_figure`, :func:`pareto_mask`: a trade-off between two objectives.
 - :func:`simulation_traces_figure`: time histories stacked on a shared time axis.
 """
 
-from semiactive.plotting.frequency_response import frequency_response_figure
+from semiactive.plotting.frequency_response import (
+    frequency_response_figure,
+    schedule_response_figure,
+)
 from semiactive.plotting.pareto import pareto_front_figure, pareto_mask
 from semiactive.plotting.schedule import schedule_heatmap
 from semiactive.plotting.simulation import simulation_traces_figure
@@ -22,5 +26,6 @@ __all__ = [
     "pareto_front_figure",
     "pareto_mask",
     "schedule_heatmap",
+    "schedule_response_figure",
     "simulation_traces_figure",
 ]

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, Optional, Sequence, Tuple
+from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -64,3 +64,56 @@ def frequency_response_figure(
     ax.grid(True, which="both", linewidth=0.3)
     ax.legend(fontsize="small")
     return fig
+
+
+Setting = Union[Tuple[float, float], Sequence[Tuple[float, float]]]
+
+
+def schedule_response_figure(
+    car: Optional[QuarterCar],
+    curves: Mapping[str, Setting],
+    bands: Sequence[Tuple[float, Optional[float]]] = PAPER_BANDS,
+    output: str = "sprung_accel",
+    freqs_hz: Optional[Any] = None,
+    title: Optional[str] = None,
+) -> Any:
+    """|H(j 2 pi f)| of ``output`` for several damping settings, where a setting is one
+    ``(c1, c2)`` [Ns/m] for all frequencies or one ``(c1, c2)`` per band of ``bands`` (each band
+    drawn with its own coefficients, as the scheduled controller would): the paper's Figures 5
+    (sprung_accel) and 6 (dynamic_load) with passive, static-optimal and dynamic-optimal curves.
+
+    Returns:
+        The matplotlib Figure.
+    """
+    car = QuarterCar() if car is None else car
+    f = np.logspace(-1, 2, 600) if freqs_hz is None else np.asarray(freqs_hz, dtype=float)
+    fig, ax = new_figure(figsize=(7.0, 4.5), layout="constrained")
+    styles = ["-", "--", ":", "-."]
+    for i, (label, setting) in enumerate(curves.items()):
+        per_band = _per_band(setting, len(bands))
+        h = np.full(f.shape, np.nan)
+        for (lo, hi), (c1, c2) in zip(bands, per_band):
+            sel = (f >= lo) & (f < (np.inf if hi is None else hi))
+            if sel.any():
+                h[sel] = np.abs(frequency_response(car, float(c1), float(c2), output, f[sel]))
+        ax.loglog(f[f > 0], h[f > 0], styles[i % len(styles)], label=label)
+    for e in sorted({e for b in bands for e in b if e is not None and e > 0}):
+        ax.axvline(e, color="0.6", linewidth=0.8, linestyle=":")
+    unit = output_unit(output)
+    per = "1/m" if unit == "-" else f"({unit})/m"
+    ax.set_xlabel("excitation frequency f [Hz]")
+    ax.set_ylabel(f"|H| [{per}]")
+    ax.set_title(title if title is not None else f"{output} / road: scheduled damping")
+    ax.grid(True, which="both", linewidth=0.3)
+    ax.legend(fontsize="small")
+    return fig
+
+
+def _per_band(setting: Setting, n: int) -> Sequence[Tuple[float, float]]:
+    items: Sequence[Any] = setting
+    if isinstance(items[0], (int, float, np.floating, np.integer)):
+        return [(float(items[0]), float(items[1]))] * n
+    pairs = [(float(a), float(b)) for a, b in items]
+    if len(pairs) != n:
+        raise ValueError(f"expected one (c1, c2) per band ({n}), got {len(pairs)}")
+    return pairs
