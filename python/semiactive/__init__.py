@@ -41,6 +41,7 @@ from semiactive._native import (
 )
 from semiactive.damping import DampingResult, Schedule, baselines, optimize_band, schedule
 from semiactive.optimize import OptimizeResult, minimize
+from semiactive.simulation import SimulationResult, simulate
 
 __all__ = [
     "GRAVITY",
@@ -58,6 +59,7 @@ __all__ = [
     "Schedule",
     "SemiactiveError",
     "SettingsError",
+    "SimulationResult",
     "ShapeError",
     "SolverError",
     "UnknownNameError",
@@ -68,6 +70,7 @@ __all__ = [
     "optimize_band",
     "output_unit",
     "schedule",
+    "simulate",
     "variance",
     "variance_grad",
     "variances",

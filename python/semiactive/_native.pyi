@@ -35,6 +35,7 @@ __all__ = [
     "optimize_schedule",
     "output_unit",
     "paper_policy",
+    "simulate_run",
     "sqp_minimize",
     "variance",
     "variance_grad",
@@ -313,3 +314,19 @@ def baselines(
 ) -> dict[str, Any]: ...
 def damping_defaults() -> dict[str, Any]: ...
 def paper_policy(band: _Band = None) -> Tuple[str, list[str]]: ...
+def simulate_run(
+    car: QuarterCar,
+    segments: List[Tuple[Road, float, float, Optional[float], Optional[float]]],
+    law: str,
+    schedule: Optional[Schedule],
+    c1: float,
+    c2: float,
+    dt: float,
+    sample_rate_hz: float,
+    record_every: int,
+    warm_up: float,
+    batch_duration: float,
+    seed: int,
+    noise_std: float,
+    rms_prediction: str,
+) -> dict[str, Any]: ...

@@ -269,7 +269,8 @@ pub fn optimize_band(
 #[pyclass(name = "Schedule", module = "semiactive._native", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PySchedule {
-    inner: DampingSchedule,
+    /// The Rust schedule.
+    pub inner: DampingSchedule,
 }
 
 #[pymethods]

@@ -7,9 +7,11 @@
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use semiactive::controller_design::DesignError;
 use semiactive_optimizer::damping::DampingError as RustDampingError;
 use semiactive_optimizer::sqp::{SettingsError as SqpSettingsError, SolveError};
 use semiactive_quartercar::ModelError;
+use semiactive_quartercar::simulation::SimulationError;
 
 create_exception!(
     semiactive._native,
@@ -131,5 +133,30 @@ pub fn damping_error(err: RustDampingError) -> PyErr {
         RustDampingError::UnknownName { .. } => UnknownNameError::new_err(err.to_string()),
         RustDampingError::Shape(_) => ShapeError::new_err(err.to_string()),
         RustDampingError::Solver(_) => SolverError::new_err(err.to_string()),
+    }
+}
+
+/// The Python exception for a simulation error.
+pub fn simulation_error(err: SimulationError) -> PyErr {
+    let msg = err.to_string();
+    match err {
+        SimulationError::NonPositive { .. } | SimulationError::Negative { .. } => {
+            ParameterError::new_err(msg)
+        }
+        SimulationError::EmptyProfile => ShapeError::new_err(msg),
+        SimulationError::IncommensurateRate { .. } => SettingsError::new_err(msg),
+        SimulationError::NonFiniteForce { .. } => SolverError::new_err(msg),
+        #[allow(unreachable_patterns)]
+        _ => SemiactiveError::new_err(msg),
+    }
+}
+
+/// The Python exception for an error of the controller's offline design.
+pub fn design_error(err: DesignError) -> PyErr {
+    match err {
+        DesignError::Model(m) => model_error(m),
+        DesignError::Simulation(s) => simulation_error(s),
+        DesignError::KalmanNotConverged { .. } => SolverError::new_err(err.to_string()),
+        _ => SettingsError::new_err(err.to_string()),
     }
 }

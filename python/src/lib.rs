@@ -9,8 +9,10 @@ mod damping;
 mod errors;
 mod frequency_response;
 mod minimize;
+mod noise;
 mod repr;
 mod road;
+mod simulation;
 mod variance;
 mod vehicle;
 
@@ -38,6 +40,8 @@ mod _native {
     use crate::minimize::sqp_minimize;
     #[pymodule_export]
     use crate::road::PyRoad;
+    #[pymodule_export]
+    use crate::simulation::simulate_run;
     #[pymodule_export]
     use crate::variance::{variance, variance_grad, variances};
     #[pymodule_export]

@@ -1,5 +1,6 @@
-"""The command line: parsing, the variances table, the commands that are not available yet
-(exit 2 with their message) and one-line errors on bad input (exit 1)."""
+"""The command line: parsing, the variances table, the paper, schedule and simulate commands
+run in a temporary directory and write their files, and one-line errors on bad input (exit 1)
+and usage errors (exit 2)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ import sys
 from pathlib import Path
 from typing import List
 
+import numpy as np
 import pytest
 
 import semiactive as sa
@@ -78,13 +80,22 @@ def test_variances_from_a_config_file(capsys, tmp_path: Path) -> None:  # type: 
     assert doc["tables"][0]["rows"][0]["values"] == want
 
 
-def test_simulate_is_not_available_yet_exit_2(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    code, out, err = run(capsys, ["simulate", "--out", str(tmp_path / "out")])
-    assert code == 2
-    assert out == ""
-    assert err.count("\n") == 1
-    assert "semiactive simulate: not available yet" in err and "controller" in err
-    assert not any(tmp_path.iterdir()), "nothing may be written"
+def test_simulate_writes_rms_table_traces_and_figure(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    out = tmp_path / "sim"
+    code, text, err = run(capsys, ["simulate", "--out", str(out), "--duration", "30", "--quiet"])
+    assert code == 0, err
+    names = sorted(p.name for p in out.iterdir())
+    assert names[:2] == ["rms.txt", "simulation.csv"]
+    if "simulation.png" in names:
+        assert (out / "simulation.png").read_bytes()[:4] == b"\x89PNG"
+    rms = (out / "rms.txt").read_text()
+    assert rms.strip() in text and "scheduled" in rms and "passive" in rms
+    data = np.genfromtxt(out / "simulation.csv", delimiter=",", names=True)
+    assert data["t"][-1] == pytest.approx(30.0, abs=0.01)
+    # the table's RMS is that of the API run with the same settings
+    ref = sa.simulate([("asphalt", 20.0, 10.0), ("concrete", 20.0, 10.0), ("rough", 20.0, 10.0)], schedule=sa.schedule())
+    line = next(x for x in rms.splitlines() if x.startswith("sprung_accel"))
+    assert f"{ref.rms['sprung_accel']:.4e}" in line
 
 
 def test_schedule_writes_json_rust_and_c(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
@@ -142,6 +153,8 @@ def test_paper_writes_table_and_figures(capsys, tmp_path: Path) -> None:  # type
         (["schedule", "--constraint-rms", "band", "--c-max", "-1"], "c_max must be positive"),
         (["paper", "--out", "x", "--config", "/nonexistent/car.json"], "cannot read"),
         (["simulate", "--duration", "-1"], "--duration must be positive"),
+        (["simulate", "--road", "asphalt"], "3 roads"),
+        (["simulate", "--passive-c", "0"], "--passive-c must be positive"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_1(capsys, argv, match: str) -> None:  # type: ignore[no-untyped-def]
@@ -181,7 +194,7 @@ def test_entry_points_run(tmp_path: Path, launcher: str) -> None:
     ok = subprocess.run(cmd + ["variances", "--road", "asphalt"], capture_output=True, text=True, cwd=tmp_path)
     assert ok.returncode == 0, ok.stderr
     assert "asphalt" in ok.stdout
-    na = subprocess.run(cmd + ["simulate", "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=tmp_path)
-    assert na.returncode == 2 and "not available yet" in na.stderr
+    usage = subprocess.run(cmd + ["paper"], capture_output=True, text=True, cwd=tmp_path)
+    assert usage.returncode == 2 and "--out" in usage.stderr
     bad = subprocess.run(cmd + ["variances", "--ms", "-1"], capture_output=True, text=True, cwd=tmp_path)
     assert bad.returncode == 1 and bad.stderr.count("\n") == 1

@@ -2,18 +2,16 @@
 
 Subcommands:
 
-- ``paper --out DIR``: reproduce the paper's Table 4 and Figures 3, 5, 6 (needs the damping
-  optimiser);
-- ``schedule``: optimise a damping schedule for a vehicle and export it as JSON, Rust and C
-  (needs the damping optimiser);
-- ``simulate``: closed-loop run on a road that changes class (needs the controller and the
-  time-domain simulation);
+- ``paper --out DIR``: the paper's Table 4 side by side with this reproduction, and Figures 3,
+  5 and 6 (PNG) and the schedule heat maps;
+- ``schedule``: optimise a damping schedule for a vehicle and export it as JSON, Rust and C;
+- ``simulate``: closed-loop run of the scheduled controller on a road that changes class,
+  against a passive damper: RMS table, traces (CSV) and a figure;
 - ``variances``: the variance (or RMS) table of a car on the roads, full band or per band.
 
 The vehicle and settings come from ``--config FILE`` (TOML or JSON, see
 :mod:`semiactive.settings`) and flags, which override the file. Exit status: 0 on success, 1 on
-bad input (one line on stderr naming the problem), 2 on a usage error or for a command that this
-build cannot run yet.
+bad input (one line on stderr naming the problem), 2 on a usage error.
 """
 
 from __future__ import annotations
@@ -26,7 +24,6 @@ from semiactive.cli.parser import build_parser
 EXIT_OK = 0
 EXIT_BAD_INPUT = 1
 EXIT_USAGE = 2
-EXIT_UNAVAILABLE = 2
 
 
 def main(argv: Optional[List[str]] = None) -> int:
@@ -39,6 +36,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     try:
         status: int = args.handler(args)
         return status
+    except BrokenPipeError:  # output piped into e.g. `head`
+        return EXIT_OK
     except (ValueError, OSError) as e:  # SemiactiveError is a ValueError
         message = " ".join(str(e).split()) or type(e).__name__
         print(f"semiactive {args.command}: error: {message}", file=sys.stderr)

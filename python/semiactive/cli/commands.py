@@ -9,11 +9,11 @@ import sys
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Tuple
 
+import numpy as np
+
 from semiactive._native import OUTPUTS, PAPER_BANDS, output_unit, variances as native_variances
 from semiactive.progress import track
 from semiactive.settings import BandTuple, Settings, load_settings
-
-EXIT_UNAVAILABLE = 2
 
 _SETTINGS_FLAGS = (
     "ms",
@@ -46,15 +46,6 @@ def _band_edge(text: str, name: str) -> float:
         return float(text)
     except ValueError:
         raise ValueError(f"--band {name} must be a number [Hz] or inf, got {text!r}") from None
-
-
-def _unavailable(command: str, needs: str) -> int:
-    print(
-        f"semiactive {command}: not available yet: it needs {needs}, "
-        "which this build of semiactive does not include",
-        file=sys.stderr,
-    )
-    return EXIT_UNAVAILABLE
 
 
 def _schedule(s: Settings, quiet: bool, roads: Optional[List[Tuple[str, Any]]] = None) -> Any:
@@ -211,11 +202,74 @@ def schedule(args: argparse.Namespace) -> int:
 
 
 def simulate(args: argparse.Namespace) -> int:
-    """``semiactive simulate``: needs the controller and the simulation (not in this build)."""
-    settings_from_args(args)
+    """``semiactive simulate``: the scheduled controller on a road that changes class (the
+    settings' roads in turn at the settings' speed), against a passive damper on the same road;
+    prints the RMS table and writes it, the traces (CSV) and a figure into ``--out``."""
+    from semiactive.simulation import simulate as run
+
+    s = settings_from_args(args)
     if not (math.isfinite(args.duration) and args.duration > 0):
         raise ValueError(f"--duration must be positive and finite [s], got {args.duration}")
-    return _unavailable("simulate", "the controller and the time-domain simulation")
+    if not (math.isfinite(args.passive_c) and args.passive_c > 0):
+        raise ValueError(f"--passive-c must be positive and finite [Ns/m], got {args.passive_c}")
+    if len(s.roads) != 3 or list(s.bands) != [tuple(b) for b in PAPER_BANDS]:
+        raise ValueError(
+            "simulate: the controller's table is 3 roads x the paper's 4 bands; "
+            f"got {len(s.roads)} road(s) and {len(s.bands)} band(s)"
+        )
+    sched = _schedule(s, args.quiet)
+    each = args.duration / len(s.roads)
+    segments = [(road, s.speed, each) for _, road in s.roads]
+    ctrl = run(segments, schedule=sched, car=s.car, seed=args.seed)
+    passive = run(segments, car=s.car, law="linear", c1=args.passive_c, c2=0.0, seed=args.seed)
+    names = [n for n, _ in s.roads]
+    lines = [
+        f"{s.car!r}; roads {', '.join(names)} for {each:g} s each at {s.speed:g} m/s "
+        f"(seed {args.seed}); passive damper {args.passive_c:g} Ns/m",
+        "",
+        f"{'RMS after a 5 s warm-up':<24} {'scheduled':>12} {'passive':>12} {'change':>8}",
+    ]
+    for o in OUTPUTS:
+        a, b = ctrl.rms[o], passive.rms[o]
+        label = f"{o} [{output_unit(o)}]"
+        lines.append(f"{label:<24} {a:>12.4e} {b:>12.4e} {100 * (a / b - 1):>+7.1f}%")
+    cls = ctrl.controller["road_class"]
+    right = [float(np.mean(cls[ctrl.segment == i] == i)) for i in range(len(names)) if np.any(ctrl.segment == i)]
+    lines.append("")
+    lines.append("road class recognised: " + ", ".join(f"{n} {100 * r:.0f}%" for n, r in zip(names, right)))
+    text = "\n".join(lines)
+    print(text)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "rms.txt").write_text(text + "\n")
+    cols = {"t": ctrl.t, **ctrl.outputs, "force": ctrl.force, "road": ctrl.road,
+            "road_class": ctrl.controller["road_class"], "band": ctrl.controller["band"],
+            "passive_" + "sprung_accel": passive.outputs["sprung_accel"],
+            "passive_" + "dynamic_load": passive.outputs["dynamic_load"]}
+    data = np.column_stack([np.asarray(v, dtype=float) for v in cols.values()])
+    np.savetxt(out / "simulation.csv", data, delimiter=",", header=",".join(cols), comments="")
+    written = [out / "rms.txt", out / "simulation.csv"]
+    try:
+        from semiactive.plotting import simulation_traces_figure
+    except ImportError:  # pragma: no cover - plot extra missing
+        simulation_traces_figure = None  # type: ignore[assignment]
+    if simulation_traces_figure is not None:
+        try:
+            fig = simulation_traces_figure(
+                ctrl.t,
+                {"sprung_accel": np.c_[ctrl.outputs["sprung_accel"], passive.outputs["sprung_accel"]],
+                 "dynamic_load": np.c_[ctrl.outputs["dynamic_load"], passive.outputs["dynamic_load"]],
+                 "force": ctrl.force, "road class": ctrl.controller["road_class"],
+                 "band": ctrl.controller["band"]},
+                units={"sprung_accel": "m/s^2", "dynamic_load": "-", "force": "N"},
+                events=ctrl.segment_starts()[1:],
+                title="scheduled controller (first line) vs passive damper (second line)",
+            )
+            written.append(_save(fig, out / "simulation.png"))
+        except ImportError:
+            pass
+    print("wrote " + ", ".join(str(w) for w in written))
+    return 0
 
 
 def variance_tables(

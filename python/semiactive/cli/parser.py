@@ -77,8 +77,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("simulate", help="closed-loop run on a road that changes class")
     p.add_argument("--out", default=".", metavar="DIR", help="output directory (.)")
-    p.add_argument("--duration", type=float, default=20.0, metavar="S", help="length [s] (20)")
-    p.add_argument("--seed", type=int, default=0, help="random seed of the road (0)")
+    p.add_argument(
+        "--duration", type=float, default=60.0, metavar="S",
+        help="length [s], shared equally by the roads (60)",
+    )
+    p.add_argument("--seed", type=int, default=1, help="random seed of the road (1)")
+    p.add_argument(
+        "--passive-c", type=float, default=1500.0, metavar="NS/M",
+        help="passive damper to compare with [Ns/m] (1500)",
+    )
     _settings_options(p)
     _optimiser_options(p)
     p.set_defaults(handler=commands.simulate)
