@@ -70,6 +70,19 @@ impl BandOptimizer {
         &self.settings
     }
 
+    /// Replaces the settings (validated); the SQP solver and its work space are kept.
+    ///
+    /// # Errors
+    /// [`DampingError`] naming a bad setting.
+    pub fn set_settings(&mut self, settings: DampingSettings) -> Result<(), DampingError> {
+        settings.validate()?;
+        if settings.sqp != self.settings.sqp {
+            self.solver.set_settings(settings.sqp.clone())?;
+        }
+        self.settings = settings;
+        Ok(())
+    }
+
     /// The optimal `(c1, c2)` for `car` on `road` in the band of `policy`.
     ///
     /// # Errors
@@ -182,7 +195,7 @@ impl BandOptimizer {
                 ConstraintReport {
                     constraint: c,
                     value: BandProblem::quantity(&m, c).value,
-                    limit: problem.limit(c),
+                    limit: problem.limit(&m, c).value,
                     margin,
                     satisfied: margin >= -MARGIN_TOL,
                     active: margin.abs() <= MARGIN_TOL,

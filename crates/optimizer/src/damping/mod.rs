@@ -21,6 +21,7 @@ mod constraint;
 mod error;
 mod pareto;
 mod problem;
+mod reproduction;
 mod result;
 mod schedule;
 mod settings;
@@ -34,6 +35,10 @@ pub use constraint::{ConstraintSet, DampingConstraint};
 pub use error::DampingError;
 pub use pareto::{ParetoPoint, pareto_front};
 pub use problem::{BandProblem, DampingFamily, Measurement, OutputCap};
+pub use reproduction::{
+    BAND_CENTRES_HZ, BandReading, Fit, FitParameters, MinForceReading, PAPER_TABLE4, Reading,
+    SigmaReading, fit_reading, infeasibility_pattern_matches, parameter_grid, rms_error, table_for,
+};
 pub use result::{BandOptimum, BandStatus, BoundSide, ConstraintReport};
 pub use schedule::{DampingSchedule, NamedRoad};
 pub use settings::{BandPolicy, DampingSettings, RmsScope};

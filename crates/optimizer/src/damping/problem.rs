@@ -30,6 +30,8 @@ pub struct Measurement {
     pub objective: VarianceGradient,
     /// RMS damper force `F = c1 RMS(zs' - zu') + c2 RMS(zs')` [N] (constraints (23), (24)).
     pub rms_force: VarianceGradient,
+    /// `RMS(zs' - zu')` [m/s] (for an off-state minimum force in (24)).
+    pub rms_rel_velocity: VarianceGradient,
     /// `RMS(zs - zu)` [m] (constraint (25)).
     pub rms_rattle_space: VarianceGradient,
     /// `RMS(zu - zr)` [m] (constraint (26)).
@@ -71,6 +73,7 @@ pub struct BandProblem {
     scope: RmsScope,
     fd_max: f64,
     fd_min: f64,
+    c_off: f64,
     c_max: f64,
     /// The constraints in force (the policy's, minus the force limits switched off).
     active: Vec<DampingConstraint>,
@@ -120,7 +123,7 @@ impl BandProblem {
             .iter()
             .filter(|c| match c {
                 DampingConstraint::ForceMax => settings.fd_max.is_finite(),
-                DampingConstraint::ForceMin => settings.fd_min > 0.0,
+                DampingConstraint::ForceMin => settings.fd_min > 0.0 || settings.c_off > 0.0,
                 _ => true,
             })
             .collect();
@@ -132,6 +135,7 @@ impl BandProblem {
             scope: settings.constraint_rms,
             fd_max: settings.fd_max,
             fd_min: settings.fd_min,
+            c_off: settings.c_off,
             c_max: settings.c_max,
             active,
             family,
@@ -195,13 +199,20 @@ impl BandProblem {
         self.c_max
     }
 
-    /// The limit of a constraint in its own unit (N or m).
-    pub fn limit(&self, c: DampingConstraint) -> f64 {
+    /// The limit of a constraint at the point of `m`, in its own unit (N or m), with its gradient:
+    /// constant, except for (24) with an off-state damping `c_off`, where it is
+    /// `Fd_min + c_off RMS(zs' - zu')`.
+    pub fn limit(&self, m: &Measurement, c: DampingConstraint) -> VarianceGradient {
+        let constant = |value| VarianceGradient { value, d_c1: 0.0, d_c2: 0.0 };
         match c {
-            DampingConstraint::ForceMax => self.fd_max,
-            DampingConstraint::ForceMin => self.fd_min,
-            DampingConstraint::RattleSpace => self.car.rattle_space(),
-            DampingConstraint::TyreDeflection => self.car.static_tyre_deflection(),
+            DampingConstraint::ForceMax => constant(self.fd_max),
+            DampingConstraint::ForceMin => VarianceGradient {
+                value: self.fd_min + self.c_off * m.rms_rel_velocity.value,
+                d_c1: self.c_off * m.rms_rel_velocity.d_c1,
+                d_c2: self.c_off * m.rms_rel_velocity.d_c2,
+            },
+            DampingConstraint::RattleSpace => constant(self.car.rattle_space()),
+            DampingConstraint::TyreDeflection => constant(self.car.static_tyre_deflection()),
         }
     }
 
@@ -215,17 +226,19 @@ impl BandProblem {
     }
 
     /// The normalised margin `g >= 0` of constraint `c` and its gradient with respect to
-    /// `(c1, c2)`: `1 - q / limit` for the upper limits, `q / Fd_min - 1` for (24).
+    /// `(c1, c2)`: `1 - q / limit` for the upper limits, `q / limit - 1` for (24).
     pub fn margin(&self, m: &Measurement, c: DampingConstraint) -> (f64, [f64; 2]) {
         let q = Self::quantity(m, c);
-        let limit = self.limit(c);
-        let sign = if c == DampingConstraint::ForceMin { 1.0 } else { -1.0 };
-        let value = if c == DampingConstraint::ForceMin {
-            q.value / limit - 1.0
+        let l = self.limit(m, c);
+        // d(q / l) = (dq l - q dl) / l^2
+        let ratio = q.value / l.value;
+        let d1 = (q.d_c1 - ratio * l.d_c1) / l.value;
+        let d2 = (q.d_c2 - ratio * l.d_c2) / l.value;
+        if c == DampingConstraint::ForceMin {
+            (ratio - 1.0, [d1, d2])
         } else {
-            1.0 - q.value / limit
-        };
-        (value, [sign * q.d_c1 / limit, sign * q.d_c2 / limit])
+            (1.0 - ratio, [-d1, -d2])
+        }
     }
 
     /// The model quantities at `(c1, c2)` [Ns/m].
@@ -250,6 +263,7 @@ impl BandProblem {
         Ok(Measurement {
             objective: band[self.policy.objective],
             rms_force,
+            rms_rel_velocity: v,
             rms_rattle_space: constraint_band[Output::RattleSpace].rms(),
             rms_tyre_deflection: constraint_band[Output::TyreDeflection].rms(),
             capped: self.cap.map(|c| band[c.output]),

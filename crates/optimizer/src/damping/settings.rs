@@ -88,6 +88,11 @@ pub struct DampingSettings {
     /// off. Default 100 N: the off-state (zero current) force of such a damper at the RMS relative
     /// velocities of these roads (0.01-0.1 m/s).
     pub fd_min: f64,
+    /// Off-state damping `c_off` [Ns/m] of the damper: (24) becomes
+    /// `F >= Fd_min + c_off RMS(zs' - zu')`, the least force a semi-active damper gives at the
+    /// RMS relative velocity with its valve open / coil off. Default 0 (the paper's constant
+    /// `Fd_min`).
+    pub c_off: f64,
     /// Upper bound of both coefficients [Ns/m]; the lower bound is 0. Default 4000 Ns/m (where
     /// the paper's Table 4 stops).
     pub c_max: f64,
@@ -110,6 +115,7 @@ impl Default for DampingSettings {
             speed: 20.0,
             fd_max: 2000.0,
             fd_min: 100.0,
+            c_off: 0.0,
             c_max: 4000.0,
             constraint_rms: RmsScope::FullBand,
             seed_grid: 7,
@@ -137,6 +143,9 @@ impl DampingSettings {
         }
         if !(self.fd_min.is_finite() && self.fd_min >= 0.0) {
             return bad("fd_min", self.fd_min, "must be finite and >= 0 N (0 switches it off)");
+        }
+        if !(self.c_off.is_finite() && self.c_off >= 0.0) {
+            return bad("c_off", self.c_off, "must be finite and >= 0 Ns/m");
         }
         if self.fd_min >= self.fd_max {
             return bad("fd_min", self.fd_min, "must be below fd_max");
