@@ -9,7 +9,9 @@ use semiactive::optimizer::damping::{Baselines, DampingSchedule, DampingSettings
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let settings = DampingSettings::default();
     let schedule = DampingSchedule::paper(&settings)?;
-    println!("| road | band | objective | passive | static optimal | dynamic optimal | vs passive | vs static |");
+    println!(
+        "| road | band | objective | passive | static optimal | dynamic optimal | vs passive | vs static |"
+    );
     println!("|---|---|---|---:|---:|---:|---:|---:|");
     for (r, road) in schedule.roads.iter().enumerate() {
         let baselines = Baselines::compute(&schedule.car, &road.road, &settings)?;
@@ -19,7 +21,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 semiactive::quartercar::Output::DynamicLoad => p.dynamic_load_rms,
                 _ => p.sprung_accel_rms,
             };
-            let (p, s, d) = (pick(&cmp.passive), pick(&cmp.static_optimal), pick(&cmp.dynamic_optimal));
+            let (p, s, d) =
+                (pick(&cmp.passive), pick(&cmp.static_optimal), pick(&cmp.dynamic_optimal));
             println!(
                 "| {} | {} | RMS {} | {p:.4} | {s:.4} | {d:.4} | {:+.1} % | {:+.1} % |",
                 road.name,
@@ -31,7 +34,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         println!(
             "| {} | (settings) | | c = {:.0} | ({:.0}, {:.0}) | schedule | best passive c = {:.0} | |",
-            road.name, baselines.passive, baselines.static_optimal.c1, baselines.static_optimal.c2, baselines.best_passive.c1
+            road.name,
+            baselines.passive,
+            baselines.static_optimal.c1,
+            baselines.static_optimal.c2,
+            baselines.best_passive.c1
         );
     }
     Ok(())

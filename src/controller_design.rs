@@ -12,18 +12,16 @@
 //!   ([`RmsPrediction::SemiActive`], the default: the clipping of eq. 6 makes the real damping
 //!   smaller than the linear law's, and the rattle RMS changes by up to a factor 2 with the
 //!   damping, as much as between two road classes);
-//! - [`design_settings`] / [`design_config`]: the whole configuration around a schedule;
-//! - [`grid_search_schedule`]: a coarse stand-in schedule from the closed-form band-limited
-//!   variances, until the damping optimiser (`semiactive_optimizer`) provides the real one.
+//! - [`design_settings`] / [`design_config`]: the whole configuration around a schedule (the
+//!   damping optimiser's, `semiactive_optimizer::damping::DampingSchedule::to_controller`).
 //!
 //! It also provides the force laws that put the controller or an ideal semi-active damper into
 //! the quarter-car simulation: [`ControllerLaw`], [`IdealSemiActive`], [`PassiveDamper`].
 
 use semiactive_controller::estimator::{KALMAN_NODES, RMS_SPEED_NODES};
 use semiactive_controller::{
-    Cell, CellStatus, Config, ConfigError, DefaultDamperMap, KalmanNode, KalmanTable, Measurement,
-    Output, PAPER_BAND_LOWER_HZ, RoadInfo, RoadRmsTable, Schedule, Settings, State, VehicleInfo,
-    semi_active_force,
+    Config, ConfigError, DefaultDamperMap, KalmanNode, KalmanTable, Measurement, Output,
+    RoadRmsTable, Schedule, Settings, State, semi_active_force,
 };
 use semiactive_quartercar::observer::{
     KalmanNoise, ObserverError, RiccatiStatus, design_kalman, stationary_variances,
@@ -31,9 +29,7 @@ use semiactive_quartercar::observer::{
 use semiactive_quartercar::simulation::{
     ForceLaw, ForceSampling, RoadProfile, SimState, SimulationError, SimulationOptions, simulate,
 };
-use semiactive_quartercar::{
-    Band, Damping, ModelError, Output as CarOutput, QuarterCar, RandomResponse, Road,
-};
+use semiactive_quartercar::{ModelError, QuarterCar, Road};
 
 /// What can go wrong in the offline design.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -319,123 +315,6 @@ pub fn design_config<const R: usize, const B: usize>(
     Ok(Config::new(&design_settings(car, schedule, options)?)?)
 }
 
-/// Settings of [`grid_search_schedule`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GridSearch {
-    /// Speed the schedule is made for [m/s] (default 20).
-    pub speed: f64,
-    /// Largest coefficient [Ns/m] (default 4000, Table 4's bound).
-    pub c_max: f64,
-    /// Grid step [Ns/m] (default 250: a 17 x 17 grid).
-    pub step: f64,
-}
-
-impl Default for GridSearch {
-    fn default() -> Self {
-        Self { speed: 20.0, c_max: 4000.0, step: 250.0 }
-    }
-}
-
-/// A stand-in schedule for the paper's three roads (or any `R` roads) and four bands, by a coarse
-/// grid search on the closed-form variances: per road and band, the `(c1, c2)` on the grid
-/// `0, step, ..., c_max` (not both 0) that minimises the paper's objective in that band
-/// (band-limited sprung-acceleration variance; dynamic-load variance in 8-12 Hz) subject to the
-/// paper's constraints (spec section 5) with full-band RMS values:
-///
-/// - (23), (24) in every band: `Fd_min <= c1 RMS(vrel) + c2 RMS(zs') <= Fd_max`, with the
-///   damper map's least and largest force at the relative velocity `RMS(vrel)`;
-/// - (25), (26) above 4 Hz: `RMS(zs - zu) <= rattle space`, `RMS(zu - zr) <= g (ms + mu) / kt`.
-///
-/// If no grid point is feasible the one with the least total relative violation is kept and the
-/// cell is marked [`CellStatus::ConstraintsViolated`]; otherwise [`CellStatus::Optimal`] (optimal
-/// on the grid only). The damping optimiser replaces this when it lands.
-///
-/// # Errors
-/// [`DesignError::Model`] for an invalid speed or grid (non-positive step or bound).
-pub fn grid_search_schedule<const R: usize>(
-    car: &QuarterCar,
-    roads: &[Road; R],
-    damper: &DefaultDamperMap,
-    search: &GridSearch,
-) -> Result<Schedule<R, 4>, DesignError> {
-    let bad = |field: &'static str, value: f64| ModelError::NonPositiveParameter { field, value };
-    if !(search.step.is_finite() && search.step > 0.0) {
-        return Err(bad("step", search.step).into());
-    }
-    if !(search.c_max.is_finite() && search.c_max >= search.step) {
-        return Err(bad("c_max", search.c_max).into());
-    }
-    let n = (search.c_max / search.step).round() as usize;
-    let grid: Vec<f64> = (0..=n).map(|k| k as f64 * search.step).collect();
-    let mut cells = [[Cell::default(); 4]; R];
-    for (row, road) in cells.iter_mut().zip(roads.iter()) {
-        // best (objective, c1, c2) feasible, and least violation (violation, c1, c2)
-        let mut best = [None::<(f64, f64, f64)>; 4];
-        let mut least = [(f64::INFINITY, 0.0, 0.0); 4];
-        for &c1 in &grid {
-            for &c2 in &grid {
-                let Ok(damping) = Damping::new(c1, c2) else { continue };
-                let resp = RandomResponse::new(car, road, search.speed, damping)?;
-                let full = resp.variances(Band::FULL);
-                let per_band = resp.variances_in_bands(&Band::PAPER);
-                let rms_vrel = full[CarOutput::RelVelocity].sqrt();
-                let force = c1 * rms_vrel + c2 * full[CarOutput::SprungVelocity].sqrt();
-                let fd_max = f64::from(damper.max_force(rms_vrel as f32));
-                let fd_min = f64::from(damper.min_force(rms_vrel as f32));
-                let force_violation =
-                    (force / fd_max - 1.0).max(0.0) + (1.0 - force / fd_min.max(1e-9)).max(0.0);
-                let travel_violation = (full[CarOutput::RattleSpace].sqrt() / car.rattle_space()
-                    - 1.0)
-                    .max(0.0)
-                    + (full[CarOutput::TyreDeflection].sqrt() / car.static_tyre_deflection() - 1.0)
-                        .max(0.0);
-                for (j, variances) in per_band.iter().enumerate() {
-                    let objective = if j == 2 {
-                        variances[CarOutput::DynamicLoad]
-                    } else {
-                        variances[CarOutput::SprungAccel]
-                    };
-                    let violation = force_violation + if j == 0 { 0.0 } else { travel_violation };
-                    if violation == 0.0 {
-                        if best[j].is_none_or(|(o, _, _)| objective < o) {
-                            best[j] = Some((objective, c1, c2));
-                        }
-                    } else if violation < least[j].0 {
-                        least[j] = (violation, c1, c2);
-                    }
-                }
-            }
-        }
-        for (cell, (b, l)) in row.iter_mut().zip(best.iter().zip(least.iter())) {
-            *cell = match b {
-                Some((_, c1, c2)) => {
-                    Cell { c1: *c1 as f32, c2: *c2 as f32, status: CellStatus::Optimal }
-                }
-                None => {
-                    Cell { c1: l.1 as f32, c2: l.2 as f32, status: CellStatus::ConstraintsViolated }
-                }
-            };
-        }
-    }
-    let mut infos = [RoadInfo::default(); R];
-    for (info, road) in infos.iter_mut().zip(roads.iter()) {
-        *info = RoadInfo { a: road.a() as f32, sigma: road.sigma() as f32 };
-    }
-    Ok(Schedule {
-        cells,
-        band_lower_hz: PAPER_BAND_LOWER_HZ,
-        roads: infos,
-        speed: search.speed as f32,
-        vehicle: VehicleInfo {
-            ms: car.ms() as f32,
-            mu: car.mu() as f32,
-            k: car.k() as f32,
-            kt: car.kt() as f32,
-            rattle_space: car.rattle_space() as f32,
-        },
-    })
-}
-
 /// The controller in the simulation loop (use with [`ForceSampling::SampleAndHold`] at the
 /// configuration's rate): each call feeds it the measured relative displacement (true value
 /// plus `noise()` [m]) and the speed, with a timestamp advancing by one period, and applies the
@@ -481,29 +360,6 @@ impl<const R: usize, const B: usize, N: FnMut() -> f64> ForceLaw for ControllerL
 mod tests {
     use super::*;
     use semiactive_controller::PaperSchedule;
-
-    #[test]
-    fn grid_search_schedule_follows_the_paper_pattern() {
-        let car = QuarterCar::default();
-        let roads = [Road::asphalt(), Road::concrete(), Road::rough()];
-        let s = grid_search_schedule(
-            &car,
-            &roads,
-            &DefaultDamperMap::mr_default(),
-            &GridSearch::default(),
-        )
-        .unwrap();
-        assert!(s.validate().is_ok());
-        for row in &s.cells {
-            println!("{row:?}");
-        }
-        // the road-holding band puts more weight on c1 than the comfort bands
-        for row in &s.cells {
-            assert!(row[2].c1 >= row[1].c1, "{row:?}");
-        }
-        let bad = GridSearch { step: 0.0, ..Default::default() };
-        assert!(grid_search_schedule(&car, &roads, &DefaultDamperMap::mr_default(), &bad).is_err());
-    }
 
     #[test]
     fn designs_a_valid_configuration() {

@@ -16,18 +16,16 @@
 //!
 //! Measured (release and debug give the same figures): Table 4: class 92.2 %, band 85.4 % /
 //! 73.1 %, sprung acceleration -9.9 %, dynamic load -4.1 % against 1500 Ns/m (-15.9 % / -15.5 %
-//! against 1000, -12.8 % / +4.4 % against 2500). Grid search: class 96.6 %, band 80.2 % / 64.9 %,
-//! -10.1 % / -4.8 % (-16.0 % / -16.1 %, -12.9 % / +3.6 %).
+//! against 1000, -12.8 % / +4.4 % against 2500). Optimised schedule: class 88.0 %, band 83.7 % /
+//! 65.5 %, -9.2 % / -4.5 % (-15.2 % / -15.8 % against 1000, -12.0 % / +4.0 % against 2500).
 //!
-//! Schedules: the paper's Table 4, and a coarse grid search on the closed-form band variances
-//! (`controller_design::grid_search_schedule`), both stand-ins: when the damping optimiser lands,
-//! the second test should take its schedule for the paper's car and roads instead.
+//! Schedules: the paper's Table 4, and the damping optimiser's schedule for the paper's car and
+//! roads with the default settings (`DampingSchedule::paper`).
 
 use semiactive::controller::estimator::{BandDetector, BandDetectorState};
-use semiactive::controller::{DefaultDamperMap, Flags, Output, PaperSchedule};
-use semiactive::controller_design::{
-    ControllerLaw, DesignOptions, GridSearch, design_config, grid_search_schedule,
-};
+use semiactive::controller::{Flags, Output, PaperSchedule};
+use semiactive::controller_design::{ControllerLaw, DesignOptions, design_config};
+use semiactive::optimizer::damping::{DampingSchedule, DampingSettings};
 use semiactive::quartercar::simulation::{
     ForceSampling, LinearDamper, RoadProfile, RoadSegment, SimulationOptions, simulate,
 };
@@ -324,17 +322,12 @@ fn table_4_schedule_on_a_changing_road() {
     closed_loop(PaperSchedule::paper_table4(), "paper Table 4");
 }
 
-/// A coarse grid search on the closed-form band variances as the schedule (a stand-in for the
-/// damping optimiser).
+/// The damping optimiser's schedule (paper car and roads, default settings).
 #[test]
-fn grid_search_schedule_on_a_changing_road() {
-    let roads = [Road::asphalt(), Road::concrete(), Road::rough()];
-    let schedule = grid_search_schedule(
-        &QuarterCar::default(),
-        &roads,
-        &DefaultDamperMap::mr_default(),
-        &GridSearch::default(),
-    )
-    .unwrap();
-    closed_loop(schedule, "grid search, 250 Ns/m steps, 20 m/s");
+fn optimised_schedule_on_a_changing_road() {
+    let schedule = DampingSchedule::paper(&DampingSettings::default())
+        .unwrap()
+        .to_controller::<3, 4>()
+        .unwrap();
+    closed_loop(schedule, "optimised schedule (defaults, 20 m/s)");
 }
