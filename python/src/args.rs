@@ -57,6 +57,18 @@ pub fn band_tuple(b: Band) -> (f64, Option<f64>) {
     (b.f1_hz(), b.f2_hz().is_finite().then_some(b.f2_hz()))
 }
 
+/// The value of a plain Python `float` or `int` (not a numpy array or scalar), if it is one.
+pub fn python_number(obj: &Bound<'_, PyAny>) -> Option<f64> {
+    if obj.is_instance_of::<PyFloat>() || obj.is_instance_of::<PyInt>() {
+        if obj.is_instance_of::<PyUntypedArray>() {
+            return None;
+        }
+        obj.extract::<f64>().ok()
+    } else {
+        None
+    }
+}
+
 /// A real number or array of real numbers (bool, integer or float dtype) as a float64 array;
 /// a 0-d array for a scalar. `field` names the argument in the `TypeError` for anything else.
 pub fn real_array(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<ArrayD<f64>> {

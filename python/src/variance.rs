@@ -28,6 +28,12 @@ impl Batch {
         c1: &Bound<'_, PyAny>,
         c2: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
+        if let (Some(s), Some(a), Some(b)) =
+            (args::python_number(speed), args::python_number(c1), args::python_number(c2))
+        {
+            let grid = Broadcast { shape: Vec::new(), columns: vec![vec![s], vec![a], vec![b]] };
+            return Ok(Self { grid });
+        }
         let s = args::real_array(speed, "speed")?;
         let a = args::real_array(c1, "c1")?;
         let b = args::real_array(c2, "c2")?;
@@ -50,7 +56,7 @@ impl Batch {
         f: impl Fn(&RandomResponse) -> T + Send + Sync,
     ) -> Result<Vec<T>, (usize, ModelError)> {
         let cols = &self.grid.columns;
-        py.detach(|| {
+        let eval = || {
             (0..self.grid.len())
                 .map(|i| {
                     let (speed, c1, c2) = (cols[0][i], cols[1][i], cols[2][i]);
@@ -60,7 +66,10 @@ impl Batch {
                         .map_err(|e| (i, e))
                 })
                 .collect()
-        })
+        };
+        // a scalar call costs about a microsecond: releasing and re-taking the GIL for it
+        // would cost more than it frees
+        if self.grid.len() <= 1 { eval() } else { py.detach(eval) }
     }
 
     /// The Python exception for an error at flat position `i`.
