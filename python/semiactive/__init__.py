@@ -39,7 +39,14 @@ from semiactive._native import (
     variance_grad,
     variances,
 )
-from semiactive.damping import DampingResult, Schedule, baselines, optimize_band, schedule
+from semiactive.damping import (
+    DampingResult,
+    Schedule,
+    baselines,
+    optimize_band,
+    pareto_front,
+    schedule,
+)
 from semiactive.optimize import OptimizeResult, minimize
 from semiactive.simulation import SimulationResult, simulate
 
@@ -69,6 +76,7 @@ __all__ = [
     "minimize",
     "optimize_band",
     "output_unit",
+    "pareto_front",
     "schedule",
     "simulate",
     "variance",

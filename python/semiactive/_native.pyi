@@ -35,6 +35,7 @@ __all__ = [
     "optimize_schedule",
     "output_unit",
     "paper_policy",
+    "pareto_front",
     "simulate_run",
     "sqp_minimize",
     "variance",
@@ -329,4 +330,18 @@ def simulate_run(
     seed: int,
     noise_std: float,
     rms_prediction: str,
+) -> dict[str, Any]: ...
+def pareto_front(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    band: _Band,
+    points: int = 11,
+    constraints: Optional[List[str]] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    seed_grid: int = 7,
+    starts: int = 3,
 ) -> dict[str, Any]: ...

@@ -22,6 +22,7 @@ from semiactive._native import (
     optimize_band,
     optimize_schedule,
     paper_policy,
+    pareto_front,
 )
 from semiactive.progress import Progress
 
@@ -36,6 +37,7 @@ __all__ = [
     "normalise_roads",
     "optimize_band",
     "paper_policy",
+    "pareto_front",
     "schedule",
 ]
 

@@ -548,3 +548,54 @@ pub fn baselines<'py>(
     d.set_item("static_optimal", PyDampingResult { inner: b.static_optimal })?;
     Ok(d)
 }
+
+/// The comfort vs road-holding trade-off of one band (epsilon-constraint method, every point a
+/// global multi-start SQP solution): `points` (>= 2) points from the best road holding to the
+/// best comfort. Returns {"c1", "c2" [Ns/m], "sprung_accel_rms" [m/s^2], "dynamic_load_rms"
+/// [-]: float arrays, "status": list of str}. constraints: names (None: the paper's for the
+/// band); other settings as in optimize_band.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, band, points=11, constraints=None, fd_max=2000.0,
+    fd_min=100.0, c_max=4000.0, constraint_rms="full", seed_grid=7, starts=3))]
+#[allow(clippy::too_many_arguments)] // one per setting
+pub fn pareto_front<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyQuarterCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    band: Option<&Bound<'_, PyAny>>,
+    points: usize,
+    constraints: Option<Vec<String>>,
+    fd_max: f64,
+    fd_min: f64,
+    c_max: f64,
+    constraint_rms: &str,
+    seed_grid: usize,
+    starts: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let p = policy(args::band(band)?, None, constraints.as_deref())?;
+    let (car, road) = (car.inner, road.inner);
+    let front = py
+        .detach(|| {
+            semiactive_optimizer::damping::pareto_front(
+                &car,
+                &road,
+                p.band,
+                p.constraints,
+                &s,
+                points,
+            )
+        })
+        .map_err(damping_error)?;
+    let d = PyDict::new(py);
+    let col = |f: fn(&semiactive_optimizer::damping::ParetoPoint) -> f64| {
+        numpy::PyArray1::from_vec(py, front.iter().map(f).collect())
+    };
+    d.set_item("c1", col(|p| p.c1))?;
+    d.set_item("c2", col(|p| p.c2))?;
+    d.set_item("sprung_accel_rms", col(|p| p.sprung_accel_rms))?;
+    d.set_item("dynamic_load_rms", col(|p| p.dynamic_load_rms))?;
+    d.set_item("status", front.iter().map(|p| status_name(p.status)).collect::<Vec<_>>())?;
+    Ok(d)
+}

@@ -27,7 +27,7 @@ mod _native {
     #[pymodule_export]
     use crate::damping::{
         PyDampingResult, PySchedule, baselines, damping_defaults, optimize_band, optimize_schedule,
-        paper_policy,
+        paper_policy, pareto_front,
     };
     #[pymodule_export]
     use crate::errors::{

@@ -219,3 +219,22 @@ def test_baselines() -> None:
     assert static.band == (0.0, None) and static.objective_output == "sprung_accel"
     # the semi-active family contains the passive one: it is at least as good
     assert static.objective <= best.objective * (1 + 1e-9)
+
+
+def test_pareto_front() -> None:
+    band = (4.0, 8.0)
+    f = sa.pareto_front(CAR, ASPHALT, 20.0, band, points=7)
+    acc, dl = f["sprung_accel_rms"], f["dynamic_load_rms"]
+    assert acc.shape == (7,) and dl.shape == (7,) and len(f["status"]) == 7
+    # from the best road holding to the best comfort: comfort improves as road holding worsens
+    assert np.all(np.diff(dl) >= -1e-9) and np.all(np.diff(acc) <= 1e-9)
+    holding = sa.optimize_band(CAR, ASPHALT, 20.0, band, objective="dynamic_load")
+    comfort = sa.optimize_band(CAR, ASPHALT, 20.0, band, objective="sprung_accel")
+    assert dl[0] == pytest.approx(holding.objective_rms, rel=1e-6)
+    assert acc[-1] == pytest.approx(comfort.objective_rms, rel=1e-6)
+    for c1, c2, a, d in zip(f["c1"], f["c2"], acc, dl):
+        v = sa.variances(CAR, ASPHALT, 20.0, c1, c2, band=band)
+        assert a == pytest.approx(math.sqrt(v["sprung_accel"]), rel=1e-9)
+        assert d == pytest.approx(math.sqrt(v["dynamic_load"]), rel=1e-9)
+    with pytest.raises(sa.SettingsError, match="points"):
+        sa.pareto_front(CAR, ASPHALT, 20.0, band, points=1)
