@@ -60,6 +60,13 @@ create_exception!(
 );
 create_exception!(
     semiactive._native,
+    NumericalRangeError,
+    SemiactiveError,
+    "Valid but extreme parameters for which the closed form does not stay finite in double \
+     precision (e.g. a tyre stiffness of 1e100 N/m): reported instead of returning NaN or inf."
+);
+create_exception!(
+    semiactive._native,
     BoundsError,
     SemiactiveError,
     "Invalid bounds of an optimisation: NaN, a lower bound of +inf, an upper bound of -inf, or a \

@@ -22,7 +22,8 @@ use crate::vehicle::PyQuarterCar;
 /// Figure 3 quantity for sprung_accel.
 ///
 /// Raises DampingError (c1, c2), UnknownNameError (output), FrequencyError (a negative or
-/// non-finite frequency): ValueErrors whose message names the field.
+/// non-finite frequency): ValueErrors whose message names the field; NumericalRangeError for
+/// valid but extreme parameters where the response overflows.
 #[pyfunction]
 #[pyo3(signature = (car, c1, c2, output, freqs_hz))]
 pub fn frequency_response<'py>(
@@ -42,6 +43,13 @@ pub fn frequency_response<'py>(
     let h = py
         .detach(|| response(&car, damping, out, &flat))
         .map_err(|e| model_error_with(&e, " (in freqs_hz)"))?;
+    if let Some(i) = h.iter().position(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        return Err(crate::errors::NumericalRangeError::new_err(format!(
+            "the frequency response is not finite in double precision at f = {} Hz: the \
+             parameters are outside the numerically supported range",
+            flat[i]
+        )));
+    }
     let arr = ArrayD::from_shape_vec(IxDyn(&shape), h)
         .map_err(|e| PyRuntimeError::new_err(format!("internal shape error: {e}")))?;
     Ok(arr.into_pyarray(py))

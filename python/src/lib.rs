@@ -31,8 +31,8 @@ mod _native {
     };
     #[pymodule_export]
     use crate::errors::{
-        BandError, BoundsError, DampingError, FrequencyError, ParameterError, SemiactiveError,
-        SettingsError, ShapeError, SolverError, UnknownNameError,
+        BandError, BoundsError, DampingError, FrequencyError, NumericalRangeError, ParameterError,
+        SemiactiveError, SettingsError, ShapeError, SolverError, UnknownNameError,
     };
     #[pymodule_export]
     use crate::frequency_response::frequency_response;

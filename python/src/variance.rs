@@ -13,7 +13,7 @@ use semiactive_quartercar::{
 
 use crate::args;
 use crate::broadcast::Broadcast;
-use crate::errors::{ShapeError, model_error_with};
+use crate::errors::{NumericalRangeError, ShapeError, model_error_with};
 use crate::road::PyRoad;
 use crate::vehicle::PyQuarterCar;
 
@@ -82,6 +82,25 @@ impl Batch {
         }
     }
 
+    /// Raises NumericalRangeError at the first element whose results are not all finite (the
+    /// closed form overflows for valid but extreme parameters; NaN is never returned).
+    fn check_finite<T>(&self, values: &[T], finite: impl Fn(&T) -> bool) -> PyResult<()> {
+        let Some(i) = values.iter().position(|v| !finite(v)) else {
+            return Ok(());
+        };
+        let cols = &self.grid.columns;
+        let at = if self.grid.shape.is_empty() {
+            String::new()
+        } else {
+            format!(" at index {}", crate::repr::index_repr(&self.grid.index_of(i)))
+        };
+        Err(NumericalRangeError::new_err(format!(
+            "the variance is not finite in double precision for speed = {}, c1 = {}, c2 = {}{at}: \
+             the parameters are outside the numerically supported range",
+            cols[0][i], cols[1][i], cols[2][i]
+        )))
+    }
+
     /// A float for scalar inputs, else a float64 array of the broadcast shape.
     fn wrap<'py>(&self, py: Python<'py>, values: Vec<f64>) -> PyResult<Bound<'py, PyAny>> {
         if self.grid.shape.is_empty() {
@@ -114,7 +133,8 @@ impl Batch {
 ///
 /// Raises ParameterError (speed), DampingError (c1, c2), BandError, UnknownNameError (output),
 /// ShapeError (arrays that do not broadcast): all ValueErrors whose message names the field and,
-/// for arrays, the index of the first bad element.
+/// for arrays, the index of the first bad element; NumericalRangeError (also a ValueError) for
+/// valid but extreme parameters where the closed form overflows.
 #[pyfunction]
 #[pyo3(signature = (car, road, speed, c1, c2, output="sprung_accel", band=None))]
 #[allow(clippy::too_many_arguments)] // the Python signature of the design page
@@ -134,6 +154,7 @@ pub fn variance<'py>(
     let values = batch
         .map(py, car.inner, road.inner, |r| r.variance(out, band))
         .map_err(|e| batch.error(e))?;
+    batch.check_finite(&values, |v| v.is_finite())?;
     batch.wrap(py, values)
 }
 
@@ -158,6 +179,7 @@ pub fn variances<'py>(
     let batch = Batch::new(speed, c1, c2)?;
     let values: Vec<PerOutput<f64>> =
         batch.map(py, car.inner, road.inner, |r| r.variances(band)).map_err(|e| batch.error(e))?;
+    batch.check_finite(&values, |v| v.0.iter().all(|x| x.is_finite()))?;
     let d = PyDict::new(py);
     for o in Output::ALL {
         let column = values.iter().map(|v| v[o]).collect();
@@ -194,6 +216,9 @@ pub fn variance_grad<'py>(
     let values: Vec<VarianceGradient> = batch
         .map(py, car.inner, road.inner, |r| r.variance_gradient(out, band))
         .map_err(|e| batch.error(e))?;
+    batch.check_finite(&values, |g| {
+        g.value.is_finite() && g.d_c1.is_finite() && g.d_c2.is_finite()
+    })?;
     let value = batch.wrap(py, values.iter().map(|g| g.value).collect())?;
     let d_c1 = batch.wrap(py, values.iter().map(|g| g.d_c1).collect())?;
     let d_c2 = batch.wrap(py, values.iter().map(|g| g.d_c2).collect())?;

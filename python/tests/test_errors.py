@@ -24,6 +24,9 @@ def test_hierarchy() -> None:
         sa.FrequencyError,
         sa.UnknownNameError,
         sa.ShapeError,
+        sa.NumericalRangeError,
+        sa.BoundsError,
+        sa.SettingsError,
     ):
         assert issubclass(cls, sa.SemiactiveError)
         assert cls.__module__ == "semiactive._native"
@@ -198,3 +201,19 @@ def test_messages_are_one_line() -> None:
         with pytest.raises(sa.SemiactiveError) as info:
             call()
         assert "\n" not in str(info.value)
+
+
+def test_extreme_valid_parameters_are_an_error_not_nan() -> None:
+    """Found by the hypothesis test: a tyre stiffness of 3.9e102 N/m overflows the closed form
+    in the quarter-car crate (NaN); the binding reports it instead of returning NaN."""
+    car = sa.QuarterCar(ms=1.0, mu=1.0, k=1.0, kt=3.9131945055247364e102, rattle_space=1.0)
+    road = sa.Road(a=1.0, sigma=1.0)
+    for call in (
+        lambda: sa.variance(car, road, 1.0, 1.0, 0.0),
+        lambda: sa.variances(car, road, 1.0, 1.0, 0.0),
+        lambda: sa.variance_grad(car, road, 1.0, 1.0, 0.0),
+    ):
+        with pytest.raises(sa.NumericalRangeError, match="not finite in double precision"):
+            call()
+    with pytest.raises(sa.NumericalRangeError, match=r"at index \(0,\)"):
+        sa.variance(car, road, [1.0, 1.0], 1.0, 0.0)

@@ -146,3 +146,21 @@ def test_tiny_band_share_keeps_its_sign() -> None:
     road = sa.Road(a=1.0, sigma=0.5)
     v = sa.variance(car, road, 1.0, 0.0, 1.0, output="rel_velocity", band=(0.0, 0.001))
     assert v > 0.0
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    params=st.tuples(*[any_float] * 5),
+    c=st.tuples(any_float, any_float),
+    freqs=st.lists(any_float, min_size=1, max_size=5),
+    output=outputs,
+)
+def test_frequency_response_is_finite_or_a_clean_error(params, c, freqs, output) -> None:  # type: ignore[no-untyped-def]
+    try:
+        car = sa.QuarterCar(*params)
+        h = sa.frequency_response(car, c[0], c[1], output, freqs)
+    except sa.SemiactiveError as e:
+        assert str(e)
+        return
+    assert h.shape == (len(freqs),)
+    assert np.all(np.isfinite(h.real) & np.isfinite(h.imag)), h
