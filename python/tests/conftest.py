@@ -9,6 +9,13 @@ from typing import List
 
 import numpy as np
 import pytest
+from hypothesis import settings
+
+# CI runs the property tests on hypothesis's fixed (derandomised) examples, so that a submission
+# is judged on the same cases every time; locally they explore new random cases on every run.
+settings.register_profile("ci", derandomize=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 sys.path.insert(0, os.path.dirname(__file__))
 

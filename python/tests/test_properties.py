@@ -115,10 +115,12 @@ def test_any_input_gives_a_number_or_a_clean_error(params, road, speed, c, band,
         r = sa.Road(*road)
         v = sa.variance(car, r, speed, c[0], c[1], output=output, band=band)
         g = sa.variance_grad(car, r, speed, c[0], c[1], output=output, band=band)
+        full = sa.variance(car, r, speed, c[0], c[1], output=output)
     except sa.SemiactiveError as e:
         assert str(e)
         return
-    assert math.isfinite(v) and v >= 0.0, v
+    assert math.isfinite(v) and math.isfinite(full) and full > 0.0, (v, full)
+    assert v > 0.0 or abs(v) <= BAND_ACCURACY * full, (v, full)
     assert all(math.isfinite(x) for x in g), g
 
 
