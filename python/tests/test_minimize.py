@@ -77,7 +77,11 @@ def test_result_is_scipy_like_and_multipliers_follow_slsqp_order() -> None:
     assert isinstance(r, dict) and isinstance(r, sa.OptimizeResult)
     assert r.status == 0 and r.status_name == "Converged"
     np.testing.assert_allclose(r.x, ref.x, atol=1e-7)
-    np.testing.assert_allclose(r.multipliers, ref.multipliers, rtol=1e-5)
+    # KKT at x* = (a, a), a = 1/sqrt(2): grad f = mu grad h + lambda grad g gives mu = 1 and
+    # lambda = 1.5 sqrt(2) - 1; scipy's SLSQP lists them in the same order (eq first)
+    np.testing.assert_allclose(r.multipliers, [1.0, 1.5 * math.sqrt(2.0) - 1.0], rtol=1e-6)
+    if "multipliers" in ref:  # scipy >= 1.15
+        np.testing.assert_allclose(r.multipliers, ref.multipliers, rtol=1e-5)
     assert r.multipliers_eq.shape == (1,) and r.multipliers_ineq.shape == (1,)
     assert r.multipliers_lower.shape == (2,) and r.multipliers_upper.shape == (2,)
     assert r.kkt["stationarity"] < 1e-6 and r.constraint_violation < 1e-8
