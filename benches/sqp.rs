@@ -4,7 +4,7 @@
 //!
 //! Run: `cargo bench --bench sqp`.
 
-#[path = "hs_compare/hs_adapter.rs"]
+#[path = "../crates/optimizer/tests/hs_support/mod.rs"]
 mod hs_adapter;
 
 use std::hint::black_box;

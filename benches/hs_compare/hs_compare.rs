@@ -6,7 +6,7 @@
 //!
 //! Run: `cargo run --release --example hs_compare > target/hs_sqp.json`.
 
-#[path = "hs_adapter.rs"]
+#[path = "../../crates/optimizer/tests/hs_support/mod.rs"]
 mod hs_adapter;
 
 use hs_adapter::HsAdapter;

@@ -1,16 +1,16 @@
-//! Test support: an adapter from `semiactive_hs_suite::HsProblem` to the SQP traits, and a few
+//! Test and benchmark support (also included by `benches/sqp.rs` and `benches/hs_compare/`): an adapter from `semiactive_hs_suite::HsProblem` to the SQP traits, and a few
 //! problems of our own in the same format.
 
 #![allow(dead_code)]
 
 use std::cell::RefCell;
 
-use nalgebra::{DMatrix, DVector};
 use semiactive_hs_suite::{HsProblem, ProblemKind};
 use semiactive_optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient,
     NonlinearProgram, Objective, ProblemSize,
 };
+use semiactive_optimizer::sqp::{DMatrix, DVector};
 
 /// `HsProblem` seen as a `NonlinearProgram`; `evaluate` computes all constraints (and the whole
 /// Jacobian) once per call.
