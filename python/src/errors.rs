@@ -97,6 +97,7 @@ pub fn model_error_with(err: &ModelError, context: &str) -> PyErr {
         ModelError::InvalidBand { .. } => BandError::new_err(msg),
         ModelError::InvalidFrequency { .. } => FrequencyError::new_err(msg),
         ModelError::UnknownName { .. } => UnknownNameError::new_err(msg),
+        ModelError::NumericalRange { .. } => NumericalRangeError::new_err(msg),
         // Neither can come from valid Python input; both still describe the input, not a bug in
         // a solver, so they are the base ValueError class.
         ModelError::InvalidPolynomial { .. } | ModelError::Unstable { .. } => {

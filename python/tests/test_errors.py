@@ -204,8 +204,9 @@ def test_messages_are_one_line() -> None:
 
 
 def test_extreme_valid_parameters_are_an_error_not_nan() -> None:
-    """Found by the hypothesis test: a tyre stiffness of 3.9e102 N/m overflows the closed form
-    in the quarter-car crate (NaN); the binding reports it instead of returning NaN."""
+    """Found by the hypothesis test: a tyre stiffness of 3.9e102 N/m overflows the closed form;
+    the quarter-car crate rejects such coefficients (ModelError::NumericalRange) and the binding
+    raises NumericalRangeError instead of returning NaN."""
     car = sa.QuarterCar(ms=1.0, mu=1.0, k=1.0, kt=3.9131945055247364e102, rattle_space=1.0)
     road = sa.Road(a=1.0, sigma=1.0)
     for call in (
@@ -213,7 +214,7 @@ def test_extreme_valid_parameters_are_an_error_not_nan() -> None:
         lambda: sa.variances(car, road, 1.0, 1.0, 0.0),
         lambda: sa.variance_grad(car, road, 1.0, 1.0, 0.0),
     ):
-        with pytest.raises(sa.NumericalRangeError, match="not finite in double precision"):
+        with pytest.raises(sa.NumericalRangeError, match="numerically supported range"):
             call()
     with pytest.raises(sa.NumericalRangeError, match=r"at index \(0,\)"):
         sa.variance(car, road, [1.0, 1.0], 1.0, 0.0)

@@ -137,13 +137,9 @@ def test_batch_equals_loop(c1, c2, speed) -> None:  # type: ignore[no-untyped-de
     assert list(got) == want
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known limitation of the quartercar crate (reported): a band holding ~1e-24 of the "
-    "variance of a nearly undamped car comes out -3.1e-19 instead of +3.3e-19 (quadrature); "
-    "the error is within the crate's absolute accuracy but the sign is wrong",
-)
 def test_tiny_band_share_keeps_its_sign() -> None:
+    # a band holding ~1e-24 of the variance of a nearly undamped car: resolved by the crate's
+    # quadrature fallback when the partial fractions cancel
     car = sa.QuarterCar(ms=50.0, mu=5.0, k=1000.0, kt=10000.0, rattle_space=1.0)
     road = sa.Road(a=1.0, sigma=0.5)
     v = sa.variance(car, road, 1.0, 0.0, 1.0, output="rel_velocity", band=(0.0, 0.001))

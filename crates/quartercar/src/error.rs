@@ -56,6 +56,15 @@ pub enum ModelError {
         /// What is wrong with it.
         reason: &'static str,
     },
+    /// The parameters are valid but so extreme that the model's coefficients leave the range in
+    /// which the closed forms are finite in double precision.
+    #[error("parameters outside the numerically supported range: {detail} (coefficient {value:e})")]
+    NumericalRange {
+        /// Which quantity is out of range.
+        detail: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// The transfer function's denominator is not Hurwitz (should not happen for valid input).
     #[error("the system is not asymptotically stable for these parameters ({detail})")]
     Unstable {

@@ -83,6 +83,7 @@ impl RandomResponse {
     ) -> Result<Self, ModelError> {
         positive("speed", speed)?;
         let c = Coefficients::<f64>::new(car, damping.c1(), damping.c2());
+        check_range(&c, road, speed)?;
         check_hurwitz(&c.den)?;
         Ok(Self { car: *car, road: *road, speed, damping })
     }
@@ -202,6 +203,38 @@ pub fn variance_gradients(
     Ok(RandomResponse::new(car, road, speed, damping)?.variance_gradients(band))
 }
 
+/// Largest (and inverse of the smallest) magnitude a non-zero model coefficient may have: the
+/// closed forms multiply up to about eight of them, which stays finite in `f64` below
+/// `1e30^8 = 1e240`. Vehicle-dynamics values are many orders of magnitude inside.
+const COEFFICIENT_RANGE: f64 = 1e30;
+
+/// Rejects parameter combinations whose coefficients leave [`COEFFICIENT_RANGE`]: every
+/// coefficient must be below it in magnitude, and the ones the closed forms divide by (the
+/// denominator's, which are all positive for valid input, and the road's pole and intensity) must
+/// also be above its inverse. Tiny numerator coefficients are harmless (they only vanish).
+fn check_range(c: &Coefficients<f64>, road: &Road, speed: f64) -> Result<(), ModelError> {
+    let av = road.a() * speed;
+    let bounded_below = |v: f64| (1.0 / COEFFICIENT_RANGE..=COEFFICIENT_RANGE).contains(&v.abs());
+    for &value in &c.den[..4] {
+        if !bounded_below(value) {
+            return Err(ModelError::NumericalRange { detail: "denominator", value });
+        }
+    }
+    for &value in c.num.as_flattened() {
+        if !(value.abs() <= COEFFICIENT_RANGE) {
+            return Err(ModelError::NumericalRange { detail: "numerator", value });
+        }
+    }
+    for (detail, value) in
+        [("road pole a v", av), ("road variance sigma^2 a v", road.sigma() * road.sigma() * av)]
+    {
+        if !bounded_below(value) {
+            return Err(ModelError::NumericalRange { detail, value });
+        }
+    }
+    Ok(())
+}
+
 /// Routh-Hurwitz test of the monic quartic `den`.
 fn check_hurwitz(den: &[f64; 5]) -> Result<(), ModelError> {
     let [a0, a1, a2, a3, _] = *den;
@@ -286,8 +319,45 @@ impl<T: Scalar> Model<T> {
         if !poles_are_separated(&plain) {
             return self.bands_by_quadrature(&[band], &plain)[0];
         }
-        PartialFractions::new(&plain, &poles, &self.nums[..self.n])
-            .integrate(&band, self.scale / PI)
+        let pf = PartialFractions::new(&plain, &poles, &self.nums[..self.n]);
+        self.resolve(pf.integrate(&band, self.scale / PI), band, &plain)
+    }
+
+    /// Replaces the outputs whose pole terms cancelled by their adaptive quadrature, which keeps
+    /// its relative accuracy however small the band's share is.
+    fn resolve(
+        &self,
+        (mut out, cancelled): ([T; 6], [bool; 6]),
+        band: Band,
+        plain: &[Complex<f64>; 5],
+    ) -> [T; 6] {
+        if cancelled.iter().any(|&c| c) {
+            let q = self.q();
+            let breaks = plain.map(|p| p.im.abs());
+            for ((o, num), _) in
+                out.iter_mut().zip(&self.nums).zip(cancelled).take(self.n).filter(|(_, c)| *c)
+            {
+                *o = crate::integral::spectral_band_quadrature(
+                    num,
+                    &q,
+                    band.w1(),
+                    band.w2(),
+                    &breaks,
+                ) * (self.scale / PI);
+            }
+        }
+        out
+    }
+
+    /// `Q = den (s + av)`, ascending.
+    fn q(&self) -> [T; 6] {
+        let d = self.den;
+        let mut q = [T::from(0.0); 6];
+        for i in 0..5 {
+            q[i] += d[i] * self.av;
+            q[i + 1] += d[i];
+        }
+        q
     }
 
     fn bands(&self, bands: &[Band]) -> Vec<[T; 6]> {
@@ -299,7 +369,13 @@ impl<T: Scalar> Model<T> {
         let k = self.scale / PI;
         bands
             .iter()
-            .map(|band| if band.is_full() { self.full_band() } else { pf.integrate(band, k) })
+            .map(|&band| {
+                if band.is_full() {
+                    self.full_band()
+                } else {
+                    self.resolve(pf.integrate(&band, k), band, &plain)
+                }
+            })
             .collect()
     }
 
@@ -307,13 +383,7 @@ impl<T: Scalar> Model<T> {
     fn bands_by_quadrature(&self, bands: &[Band], plain: &[Complex<f64>; 5]) -> Vec<[T; 6]> {
         let breaks: Vec<f64> = plain.iter().map(|p| p.im.abs()).collect();
         let k = self.scale / PI;
-        // Q = den (s + av)
-        let d = self.den;
-        let mut q = [T::from(0.0); 6];
-        for i in 0..5 {
-            q[i] += d[i] * self.av;
-            q[i + 1] += d[i];
-        }
+        let q = self.q();
         bands
             .iter()
             .map(|band| {
@@ -335,6 +405,11 @@ impl<T: Scalar> Model<T> {
             .collect()
     }
 }
+
+/// A band integral whose pole terms cancel to below this fraction of their summed magnitudes is
+/// recomputed by quadrature: the partial-fraction sum is then accurate only to about
+/// `1e-16 / CANCELLATION` relatively (1e-10 here).
+const CANCELLATION: f64 = 1e-6;
 
 /// The partial-fraction form of the six spectra: representative poles and residues.
 struct PartialFractions<T> {
@@ -400,8 +475,11 @@ impl<T: Scalar> PartialFractions<T> {
         pf
     }
 
-    /// The six band integrals, times `k`.
-    fn integrate(&self, band: &Band, k: f64) -> [T; 6] {
+    /// The band integrals of the outputs, times `k`, and for each whether the sum of the pole
+    /// terms cancelled to below [`CANCELLATION`] of their magnitudes (a share of the variance
+    /// too small for the partial fractions to resolve, e.g. a very narrow band or the far tail
+    /// of a fast-decaying output).
+    fn integrate(&self, band: &Band, k: f64) -> ([T; 6], [bool; 6]) {
         let zero = T::from(0.0);
         let edges = BandEdges { w1: band.w1(), w2: band.w2() };
         let mut logs = [(zero, zero); 5];
@@ -413,14 +491,21 @@ impl<T: Scalar> PartialFractions<T> {
             *slot = (d_li * m, d_lr * m);
         }
         let mut out = [zero; 6];
-        for (o, r) in out.iter_mut().zip(&self.residues).take(self.outputs) {
+        let mut cancelled = [false; 6];
+        for ((o, c), r) in
+            out.iter_mut().zip(cancelled.iter_mut()).zip(&self.residues).take(self.outputs)
+        {
             let mut acc = zero;
+            let mut size = 0.0;
             for i in 0..self.count {
-                acc += r[i].re * logs[i].0 + r[i].im * logs[i].1;
+                let term = r[i].re * logs[i].0 + r[i].im * logs[i].1;
+                size += term.re().abs();
+                acc += term;
             }
+            *c = acc.re().abs() < CANCELLATION * size;
             *o = acc;
         }
-        out
+        (out, cancelled)
     }
 }
 
@@ -468,6 +553,47 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn extreme_parameters_are_a_range_error_not_nan() {
+        let car = QuarterCar::new(1.0, 1.0, 1.0, 3.9e102, 1.0).unwrap();
+        let e = RandomResponse::new(&car, &Road::asphalt(), 20.0, Damping::new(1.0, 1.0).unwrap())
+            .unwrap_err();
+        assert!(matches!(e, ModelError::NumericalRange { .. }), "{e}");
+        // large but supported values stay finite
+        let car = QuarterCar::new(1e3, 1e2, 1e7, 1e9, 1.0).unwrap();
+        let r = RandomResponse::new(&car, &Road::rough(), 40.0, Damping::new(1e5, 1e5).unwrap())
+            .unwrap();
+        for band in [Band::FULL, Band::PAPER[1], Band::PAPER[3]] {
+            assert!(r.variances(band).0.iter().all(|v| v.is_finite() && *v > 0.0), "{band}");
+        }
+    }
+
+    #[test]
+    fn a_tiny_band_share_keeps_its_sign_and_accuracy() {
+        // A nearly undamped car: the band 0-0.001 Hz holds ~1e-24 of the variance, far below the
+        // partial fractions' resolution; the quadrature fallback must resolve it.
+        let car = QuarterCar::new(50.0, 5.0, 1000.0, 10_000.0, 1.0).unwrap();
+        let road = Road::new(1.0, 0.5).unwrap();
+        let r = RandomResponse::new(&car, &road, 1.0, Damping::new(0.0, 1.0).unwrap()).unwrap();
+        let band = Band::new(0.0, 0.001).unwrap();
+        let v = r.variance(Output::RelVelocity, band);
+        let all = r.variances(band)[Output::RelVelocity];
+        let g = r.variance_gradient(Output::RelVelocity, band);
+        let tfs = crate::TransferFunction::all(&car, r.damping());
+        let mut q = [0.0; 6];
+        for k in 0..5 {
+            q[k] += tfs[0].den[k] * road.a();
+            q[k + 1] += tfs[0].den[k];
+        }
+        let scale = 2.0 * road.a() * road.sigma().powi(2);
+        let quad = scale
+            * crate::integral::band_integral_by_quadrature(&tfs[1].num, &q, band.w1(), band.w2())
+                .unwrap();
+        assert!(v > 0.0 && (v / quad - 1.0).abs() < 1e-8, "{v} vs {quad}");
+        assert_eq!(v, all);
+        assert!((g.value / v - 1.0).abs() < 1e-12);
     }
 
     #[test]
