@@ -221,7 +221,7 @@ fn check_range(c: &Coefficients<f64>, road: &Road, speed: f64) -> Result<(), Mod
         }
     }
     for &value in c.num.as_flattened() {
-        if !(value.abs() <= COEFFICIENT_RANGE) {
+        if value.abs() > COEFFICIENT_RANGE || value.is_nan() {
             return Err(ModelError::NumericalRange { detail: "numerator", value });
         }
     }
