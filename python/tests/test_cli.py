@@ -122,7 +122,7 @@ def test_paper_writes_table_and_figures(capsys, tmp_path: Path) -> None:  # type
     code, text, err = run(capsys, ["paper", "--out", str(out), "--quiet"])
     assert code == 0, err
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["figure3.png", "figure5.png", "figure6.png", "schedule.json", "schedule_c1.png",
+    assert names == ["figure3.png", "figure5.png", "figure6.png", "pareto.png", "schedule.json", "schedule_c1.png",
                      "schedule_c2.png", "table4.txt"]
     for n in names:
         if n.endswith(".png"):

@@ -156,6 +156,7 @@ def _paper_figures(sched: Any, out: Path) -> List[Path]:
             sched.car, curves, sched.bands, output, title=f"Figure {number}: {output} / road, {name}"
         )
         written.append(_save(fig, out / f"figure{number}.png"))
+    written.append(_save(_pareto_figure(sched), out / "pareto.png"))
     names = [n for n, _ in sched.roads]
     infeasible = [[c.status == "infeasible" for c in row] for row in sched.cells]
     for coef in ("c1", "c2"):
@@ -165,6 +166,35 @@ def _paper_figures(sched: Any, out: Path) -> List[Path]:
         )
         written.append(_save(fig, out / f"schedule_{coef}.png"))
     return written
+
+
+def _pareto_figure(sched: Any, points: int = 13) -> Any:
+    """The full-band comfort vs road-holding front of every road (epsilon-constraint SQP, all
+    four constraints), with the default passive damper and the static optimum marked."""
+    from semiactive._native import baselines, pareto_front, variances
+    from semiactive.plotting._mpl import new_figure
+
+    st = sched.settings
+    limits = (st["fd_max"], st["fd_min"], st["c_max"], st["constraint_rms"])
+    n = len(sched.roads)
+    fig, axes = new_figure(ncols=n, figsize=(4.2 * n, 3.8), layout="constrained")
+    for ax, (name, road) in zip(np.atleast_1d(axes), sched.roads):
+        front = pareto_front(sched.car, road, st["speed"], None, points, None, *limits)
+        ax.plot(front["dynamic_load_rms"], front["sprung_accel_rms"], "o-", ms=3, label="Pareto front")
+        base = baselines(sched.car, road, st["speed"], *limits)
+        for label, (c1, c2), marker in (
+            (f"passive c = {base['passive']:.0f}", (base["passive"], 0.0), "s"),
+            ("static optimal", (base["static_optimal"].c1, base["static_optimal"].c2), "^"),
+        ):
+            v = variances(sched.car, road, st["speed"], c1, c2)
+            ax.plot(v["dynamic_load"] ** 0.5, v["sprung_accel"] ** 0.5, marker, label=label)
+        ax.set_title(f"{name}, full band, {st['speed']:g} m/s", fontsize="medium")
+        ax.set_xlabel("RMS dynamic load [-]")
+        ax.set_ylabel("RMS body acceleration [m/s^2]")
+        ax.grid(True, linewidth=0.3)
+        ax.legend(fontsize="x-small")
+    fig.suptitle("Comfort vs road holding (epsilon-constraint SQP)")
+    return fig
 
 
 def _save(fig: Any, path: Path) -> Path:
