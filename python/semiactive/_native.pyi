@@ -288,6 +288,8 @@ def optimize_band(
     constraints: Optional[List[str]] = None,
     seed_grid: int = 7,
     starts: int = 3,
+    *,
+    c_off: float = 0.0,
 ) -> DampingResult: ...
 def optimize_schedule(
     car: QuarterCar,
@@ -303,6 +305,8 @@ def optimize_schedule(
     seed_grid: int = 7,
     starts: int = 3,
     progress: Optional[Callable[[int, int], Any]] = None,
+    *,
+    c_off: float = 0.0,
 ) -> Schedule: ...
 def baselines(
     car: QuarterCar,
@@ -314,6 +318,8 @@ def baselines(
     constraint_rms: str = "full",
     seed_grid: int = 7,
     starts: int = 3,
+    *,
+    c_off: float = 0.0,
 ) -> dict[str, Any]: ...
 def damping_defaults() -> dict[str, Any]: ...
 def paper_policy(band: _Band = None) -> Tuple[str, list[str]]: ...
@@ -346,4 +352,6 @@ def pareto_front(
     constraint_rms: str = "full",
     seed_grid: int = 7,
     starts: int = 3,
+    *,
+    c_off: float = 0.0,
 ) -> dict[str, Any]: ...

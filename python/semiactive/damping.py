@@ -76,6 +76,8 @@ def schedule(
     seed_grid: int = 7,
     starts: int = 3,
     progress: Union[None, bool, Callable[[int, int], Any]] = None,
+    *,
+    c_off: float = 0.0,
 ) -> Schedule:
     """The optimal damping of every road (rows) and band (columns).
 
@@ -87,9 +89,12 @@ def schedule(
         objective, constraints: override the paper's choice for every band (None: the
             paper's per band, see :func:`paper_policy`).
         fd_max, fd_min, c_max, constraint_rms, seed_grid, starts: as in
-            :func:`optimize_band` (fd_max=inf / fd_min=0 switch the force limits off).
+            :func:`optimize_band` (fd_max=inf switches (23) off, fd_min=0 with c_off=0
+            switches (24) off).
         progress: True shows a progress line on stderr; a callable is called as
             ``progress(done, total)`` after each cell.
+        c_off: off-state damping [Ns/m] (keyword only, >= 0, default 0): constraint (24)
+            becomes ``F_rms >= fd_min + c_off * RMS(zs' - zu')``.
 
     Returns:
         A :class:`Schedule` (infeasible cells are a status, not an error).
@@ -124,6 +129,7 @@ def schedule(
             seed_grid,
             starts,
             callback,
+            c_off=c_off,
         )
     finally:
         if display is not None:

@@ -18,6 +18,7 @@ A settings file has up to two tables; every key is optional (defaults below)::
     c_max = 4000.0            # upper bound of c1, c2 in optimisations [Ns/m]
     fd_max = 2500.0           # damper force limits [N] (optional: the optimiser's defaults)
     fd_min = 200.0
+    c_off = 0.0               # off-state damping [Ns/m]: (24) is F >= fd_min + c_off RMS(v_rel)
     constraint_rms = "full"   # RMS values in the constraints: "full" or "band"
 
 JSON files have the same structure (``{"vehicle": {...}, "settings": {...}}``). Road names are
@@ -62,6 +63,7 @@ SETTINGS_KEYS = (
     "c_max",
     "fd_max",
     "fd_min",
+    "c_off",
     "constraint_rms",
 )
 CONSTRAINT_RMS = ("full", "band")
@@ -85,6 +87,8 @@ class Settings:
         c_max: upper bound of ``c1`` and ``c2`` in optimisations [Ns/m] (default 4000, Table 4).
         fd_max, fd_min: damper force limits [N] of constraints (23)-(24); None leaves the
             optimiser's defaults.
+        c_off: off-state damping [Ns/m]: constraint (24) becomes
+            ``F_rms >= fd_min + c_off RMS(zs' - zu')``; None leaves the optimiser's default (0).
         constraint_rms: whether the constraints use full-band (``"full"``) or band-limited
             (``"band"``) RMS values.
     """
@@ -98,6 +102,7 @@ class Settings:
     c_max: float = 4000.0
     fd_max: Optional[float] = None
     fd_min: Optional[float] = None
+    c_off: Optional[float] = None
     constraint_rms: str = "full"
 
     def with_overrides(self, **overrides: Any) -> "Settings":
@@ -199,6 +204,8 @@ def _parse_settings(
             out[key] = _positive(value, where)
         elif key in ("fd_max", "fd_min"):
             out[key] = None if value is None else _non_negative(value, where, allow_inf=True)
+        elif key == "c_off":
+            out[key] = None if value is None else _non_negative(value, where)
         elif key == "constraint_rms":
             if value not in CONSTRAINT_RMS:
                 raise SemiactiveError(f"{where} must be 'full' or 'band', got {value!r}")

@@ -23,6 +23,7 @@ fn settings(
     speed: f64,
     fd_max: f64,
     fd_min: f64,
+    c_off: f64,
     c_max: f64,
     constraint_rms: &str,
     seed_grid: usize,
@@ -41,6 +42,7 @@ fn settings(
         speed,
         fd_max,
         fd_min,
+        c_off,
         c_max,
         constraint_rms: scope,
         seed_grid,
@@ -221,20 +223,24 @@ impl PyDampingResult {
 /// problem (section 4) solved globally over the box [0, c_max]^2 by a grid-seeded multi-start SQP.
 ///
 /// optimize_band(car, road, speed, band, objective=None, fd_max=2000.0, fd_min=100.0,
-///               c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3)
+///               c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3,
+///               *, c_off=0.0)
 ///
 /// band: (f1_hz, f2_hz) [Hz], f2_hz None for infinity (None: the full band). objective: the
 /// output whose band variance is minimised (None: the paper's choice, sprung_accel except
 /// dynamic_load for 8-12 Hz). constraints: names among "fd_max", "fd_min", "rattle_space",
 /// "tyre_deflection" (None: the paper's for the band). fd_max, fd_min: RMS damper force limits [N]
-/// of (23), (24); fd_max=inf or fd_min=0 switch them off. constraint_rms: "full" or "band"-limited
-/// RMS values in the constraints. The GIL is released while it runs.
+/// of (23), (24); fd_max=inf switches (23) off. c_off: off-state damping [Ns/m] (keyword only,
+/// >= 0): (24) becomes F_rms >= fd_min + c_off RMS(zs' - zu'), the least force of the damper
+/// with its valve open at the RMS relative velocity; fd_min=0 and c_off=0 switch (24) off.
+/// constraint_rms: "full" or "band"-limited RMS values in the constraints. The GIL is released
+/// while it runs.
 ///
 /// Returns a DampingResult; an infeasible band is a status, not an error. Raises
 /// SettingsError, ParameterError, BandError, UnknownNameError for bad input.
 #[pyfunction]
 #[pyo3(signature = (car, road, speed, band, objective=None, fd_max=2000.0, fd_min=100.0,
-    c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3))]
+    c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3, *, c_off=0.0))]
 #[allow(clippy::too_many_arguments)] // the Python signature of the design page
 pub fn optimize_band(
     py: Python<'_>,
@@ -250,8 +256,9 @@ pub fn optimize_band(
     constraints: Option<Vec<String>>,
     seed_grid: usize,
     starts: usize,
+    c_off: f64,
 ) -> PyResult<PyDampingResult> {
-    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let s = settings(speed, fd_max, fd_min, c_off, c_max, constraint_rms, seed_grid, starts)?;
     let p = policy(args::band(band)?, objective, constraints.as_deref())?;
     let (car, road) = (car.inner, road.inner);
     let inner = py
@@ -309,24 +316,11 @@ impl PySchedule {
     fn speed(&self) -> f64 {
         self.inner.settings.speed
     }
-    /// The settings: speed [m/s], fd_max, fd_min [N], c_max [Ns/m], constraint_rms, seed_grid,
-    /// starts.
+    /// The settings: speed [m/s], fd_max, fd_min [N], c_off [Ns/m], c_max [Ns/m],
+    /// constraint_rms, seed_grid, starts.
     #[getter]
     fn settings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let s = &self.inner.settings;
-        let d = PyDict::new(py);
-        d.set_item("speed", s.speed)?;
-        d.set_item("fd_max", s.fd_max)?;
-        d.set_item("fd_min", s.fd_min)?;
-        d.set_item("c_max", s.c_max)?;
-        let scope = match s.constraint_rms {
-            RmsScope::FullBand => "full",
-            RmsScope::Band => "band",
-        };
-        d.set_item("constraint_rms", scope)?;
-        d.set_item("seed_grid", s.seed_grid)?;
-        d.set_item("starts", s.starts)?;
-        Ok(d)
+        settings_dict(py, &self.inner.settings)
     }
     /// c1 of every cell [Ns/m], a (roads, bands) array.
     #[getter]
@@ -440,7 +434,8 @@ impl PySchedule {
 /// re-raised at the end). The GIL is released while it runs.
 #[pyfunction]
 #[pyo3(signature = (car, roads, speed, bands=None, objective=None, fd_max=2000.0, fd_min=100.0,
-    c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3, progress=None))]
+    c_max=4000.0, constraint_rms="full", constraints=None, seed_grid=7, starts=3, progress=None, *,
+    c_off=0.0))]
 #[allow(clippy::too_many_arguments)] // one per setting
 pub fn optimize_schedule(
     py: Python<'_>,
@@ -457,8 +452,9 @@ pub fn optimize_schedule(
     seed_grid: usize,
     starts: usize,
     progress: Option<Py<PyAny>>,
+    c_off: f64,
 ) -> PyResult<PySchedule> {
-    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let s = settings(speed, fd_max, fd_min, c_off, c_max, constraint_rms, seed_grid, starts)?;
     let band_list: Vec<Band> = match bands {
         None => Band::PAPER.to_vec(),
         Some(list) => list.iter().map(|b| args::band(Some(&b))).collect::<PyResult<_>>()?,
@@ -489,19 +485,26 @@ pub fn optimize_schedule(
 }
 
 /// The defaults of the damping settings as the Rust crate defines them: speed [m/s], fd_max,
-/// fd_min [N], c_max [Ns/m], constraint_rms, seed_grid, starts.
+/// fd_min [N], c_off [Ns/m], c_max [Ns/m], constraint_rms, seed_grid, starts.
 #[pyfunction]
 pub fn damping_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
-    let s = DampingSettings::default();
+    settings_dict(py, &DampingSettings::default())
+}
+
+/// The settings as a dict: speed [m/s], fd_max, fd_min [N], c_off [Ns/m], c_max [Ns/m],
+/// constraint_rms ("full" or "band"), seed_grid, starts.
+fn settings_dict<'py>(py: Python<'py>, s: &DampingSettings) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("speed", s.speed)?;
     d.set_item("fd_max", s.fd_max)?;
     d.set_item("fd_min", s.fd_min)?;
+    d.set_item("c_off", s.c_off)?;
     d.set_item("c_max", s.c_max)?;
-    d.set_item(
-        "constraint_rms",
-        if s.constraint_rms == RmsScope::FullBand { "full" } else { "band" },
-    )?;
+    let scope = match s.constraint_rms {
+        RmsScope::FullBand => "full",
+        RmsScope::Band => "band",
+    };
+    d.set_item("constraint_rms", scope)?;
     d.set_item("seed_grid", s.seed_grid)?;
     d.set_item("starts", s.starts)?;
     Ok(d)
@@ -525,7 +528,7 @@ pub fn paper_policy(
 /// DampingResult, "static_optimal": DampingResult}.
 #[pyfunction]
 #[pyo3(signature = (car, road, speed=20.0, fd_max=2000.0, fd_min=100.0, c_max=4000.0,
-    constraint_rms="full", seed_grid=7, starts=3))]
+    constraint_rms="full", seed_grid=7, starts=3, *, c_off=0.0))]
 #[allow(clippy::too_many_arguments)] // one per setting
 pub fn baselines<'py>(
     py: Python<'py>,
@@ -538,8 +541,9 @@ pub fn baselines<'py>(
     constraint_rms: &str,
     seed_grid: usize,
     starts: usize,
+    c_off: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let s = settings(speed, fd_max, fd_min, c_off, c_max, constraint_rms, seed_grid, starts)?;
     let (car, road) = (car.inner, road.inner);
     let b = py.detach(|| Baselines::compute(&car, &road, &s)).map_err(damping_error)?;
     let d = PyDict::new(py);
@@ -556,7 +560,7 @@ pub fn baselines<'py>(
 /// band); other settings as in optimize_band.
 #[pyfunction]
 #[pyo3(signature = (car, road, speed, band, points=11, constraints=None, fd_max=2000.0,
-    fd_min=100.0, c_max=4000.0, constraint_rms="full", seed_grid=7, starts=3))]
+    fd_min=100.0, c_max=4000.0, constraint_rms="full", seed_grid=7, starts=3, *, c_off=0.0))]
 #[allow(clippy::too_many_arguments)] // one per setting
 pub fn pareto_front<'py>(
     py: Python<'py>,
@@ -572,8 +576,9 @@ pub fn pareto_front<'py>(
     constraint_rms: &str,
     seed_grid: usize,
     starts: usize,
+    c_off: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let s = settings(speed, fd_max, fd_min, c_max, constraint_rms, seed_grid, starts)?;
+    let s = settings(speed, fd_max, fd_min, c_off, c_max, constraint_rms, seed_grid, starts)?;
     let p = policy(args::band(band)?, None, constraints.as_deref())?;
     let (car, road) = (car.inner, road.inner);
     let front = py

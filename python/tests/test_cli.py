@@ -116,6 +116,17 @@ def test_schedule_writes_json_rust_and_c(capsys, tmp_path: Path) -> None:  # typ
     assert code == 0 and [p.name for p in (tmp_path / "j").iterdir()] == ["schedule.json"]
 
 
+def test_schedule_with_off_state_damping(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    out = tmp_path / "off"
+    argv = ["schedule", "--out", str(out), "--format", "json", "--road", "asphalt", "--c-off", "500", "--quiet"]
+    code, text, err = run(capsys, argv)
+    assert code == 0, err
+    got = sa.Schedule.from_json((out / "schedule.json").read_text())
+    assert got.settings["c_off"] == 500.0
+    assert got == sa.schedule(roads=["asphalt"], c_off=500.0)
+    assert "Fd_min = 100 N + 500 Ns/m x RMS(v_rel)" in text
+
+
 def test_paper_writes_table_and_figures(capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     pytest.importorskip("matplotlib")
     out = tmp_path / "paper"
@@ -150,6 +161,7 @@ def test_paper_writes_table_and_figures(capsys, tmp_path: Path) -> None:  # type
         (["variances", "--config", "/nonexistent/car.toml"], "cannot read"),
         (["schedule", "--kt", "0"], "kt must be positive"),
         (["schedule", "--fd-min", "3000", "--fd-max", "2000", "--quiet"], "fd_min"),
+        (["schedule", "--c-off", "-1", "--quiet"], "c_off must be finite and >= 0"),
         (["schedule", "--constraint-rms", "band", "--c-max", "-1"], "c_max must be positive"),
         (["paper", "--out", "x", "--config", "/nonexistent/car.json"], "cannot read"),
         (["simulate", "--duration", "-1"], "--duration must be positive"),

@@ -238,3 +238,99 @@ def test_pareto_front() -> None:
         assert d == pytest.approx(math.sqrt(v["dynamic_load"]), rel=1e-9)
     with pytest.raises(sa.SettingsError, match="points"):
         sa.pareto_front(CAR, ASPHALT, 20.0, band, points=1)
+
+
+def force_and_rel_velocity(car, road, speed, c1, c2):  # type: ignore[no-untyped-def]
+    """Full-band RMS damper force c1 RMS(zs' - zu') + c2 RMS(zs') as the problem states it [N],
+    and RMS(zs' - zu') [m/s]."""
+    full = sa.variances(car, road, speed, c1, c2)
+    vrel = np.sqrt(full["rel_velocity"])
+    return c1 * vrel + c2 * np.sqrt(full["sprung_velocity"]), vrel
+
+
+def test_c_off_moves_the_optimum_where_24_binds() -> None:
+    """Asphalt, 4-8 Hz: without c_off the optimum sits on Fd_min = 100 N; with c_off = 500 Ns/m
+    it violates F >= 100 + 500 RMS(v_rel), so the optimum moves onto that limit, costs comfort,
+    and no feasible point of a 41 x 41 grid beats it."""
+    band, c_off = (4.0, 8.0), 500.0
+    free = sa.optimize_band(CAR, ASPHALT, 20.0, band)
+    force, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, free.c1, free.c2)
+    assert force < 100.0 + c_off * vrel  # the c_off = 0 optimum breaks the off-state limit
+    r = sa.optimize_band(CAR, ASPHALT, 20.0, band, c_off=c_off)
+    assert r.status == "optimal" and r.feasible
+    force, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, r.c1, r.c2)
+    lim = r.constraints["fd_min"]
+    assert lim["value"] == pytest.approx(force, rel=1e-9)
+    assert lim["limit"] == pytest.approx(100.0 + c_off * vrel, rel=1e-9)
+    assert lim["active"] and abs(lim["margin"]) < 1e-6
+    assert r.objective > free.objective * 1.01
+    g = np.linspace(0.0, 4000.0, 41)
+    c1, c2 = (a.ravel()[1:] for a in np.meshgrid(g, g, indexing="ij"))
+    force, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, c1, c2)
+    full = sa.variances(CAR, ASPHALT, 20.0, c1, c2)
+    ok = (force <= 2000.0) & (force >= 100.0 + c_off * vrel)
+    ok &= np.sqrt(full["rattle_space"]) <= CAR.rattle_space
+    ok &= np.sqrt(full["tyre_deflection"]) <= CAR.static_tyre_deflection
+    obj = sa.variance(CAR, ASPHALT, 20.0, c1, c2, output=r.objective_output, band=band)
+    assert ok.any() and r.objective <= obj[ok].min() * (1.0 + 1e-9)
+
+
+def test_c_off_leaves_the_optimum_where_24_is_slack() -> None:
+    """Asphalt, 8-12 Hz: the optimum (4000, 0) gives 164 N, above 100 + 500 RMS(v_rel) = 121 N:
+    same point, the limit reported at the new value."""
+    free = sa.optimize_band(CAR, ASPHALT, 20.0, (8.0, 12.0))
+    r = sa.optimize_band(CAR, ASPHALT, 20.0, (8.0, 12.0), c_off=500.0)
+    assert (r.c1, r.c2, r.objective) == pytest.approx((free.c1, free.c2, free.objective), rel=1e-9)
+    _, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, r.c1, r.c2)
+    assert r.constraints["fd_min"]["limit"] == pytest.approx(100.0 + 500.0 * vrel, rel=1e-9)
+    assert not r.constraints["fd_min"]["active"]
+
+
+def test_c_off_alone_switches_24_on() -> None:
+    r = sa.optimize_band(CAR, ASPHALT, 20.0, (4.0, 8.0), fd_min=0.0)
+    assert "fd_min" not in r.constraints
+    r = sa.optimize_band(CAR, ASPHALT, 20.0, (4.0, 8.0), fd_min=0.0, c_off=500.0)
+    _, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, r.c1, r.c2)
+    assert r.constraints["fd_min"]["limit"] == pytest.approx(500.0 * vrel, rel=1e-9)
+    assert r.constraints["fd_min"]["satisfied"]
+
+
+def test_c_off_in_schedule_baselines_and_pareto_front() -> None:
+    s = sa.schedule(roads=["asphalt"], c_off=500.0)
+    assert s.settings["c_off"] == 500.0
+    assert s.settings == {**sa._native.damping_defaults(), "c_off": 500.0}
+    for band, cell in zip(s.bands, s.cells[0]):
+        assert cell == sa.optimize_band(CAR, ASPHALT, 20.0, band, c_off=500.0)
+    back = sa.Schedule.from_json(s.to_json())
+    assert back == s and back.settings["c_off"] == 500.0
+    assert json.loads(s.to_json())["settings"]["c_off"] == 500.0
+    assert s != sa.schedule(roads=["asphalt"])
+    # full band, comfort: the static optimum moves onto the off-state limit
+    free, held = sa.baselines(CAR, ASPHALT, 20.0), sa.baselines(CAR, ASPHALT, 20.0, c_off=1500.0)
+    r = held["static_optimal"]
+    force, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, r.c1, r.c2)
+    assert force == pytest.approx(100.0 + 1500.0 * vrel, rel=1e-6)
+    assert r.objective > free["static_optimal"].objective * 1.01
+    assert held["best_passive"].objective > free["best_passive"].objective
+    band = (4.0, 8.0)
+    f0 = sa.pareto_front(CAR, ASPHALT, 20.0, band, points=4)
+    f = sa.pareto_front(CAR, ASPHALT, 20.0, band, points=4, c_off=500.0)
+    force, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, f0["c1"], f0["c2"])
+    assert np.any(force < 100.0 + 500.0 * vrel)
+    force, vrel = force_and_rel_velocity(CAR, ASPHALT, 20.0, f["c1"], f["c2"])
+    assert np.all(force >= (100.0 + 500.0 * vrel) * (1.0 - 1e-6))
+
+
+@pytest.mark.parametrize("c_off", [-1.0, math.nan, math.inf])
+def test_bad_c_off_names_it(c_off: float) -> None:
+    calls = [
+        lambda: sa.optimize_band(CAR, ASPHALT, 20.0, (4.0, 8.0), c_off=c_off),
+        lambda: sa.schedule(roads=["asphalt"], c_off=c_off),
+        lambda: sa.baselines(CAR, ASPHALT, 20.0, c_off=c_off),
+        lambda: sa.pareto_front(CAR, ASPHALT, 20.0, (4.0, 8.0), c_off=c_off),
+    ]
+    for call in calls:
+        with pytest.raises(sa.SettingsError, match="c_off"):
+            call()
+    with pytest.raises(TypeError):
+        sa.optimize_band(CAR, ASPHALT, 20.0, (4.0, 8.0), None, 2000.0, 100.0, 4000.0, "full", None, 7, 3, 5.0)  # type: ignore[misc]

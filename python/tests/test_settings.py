@@ -26,6 +26,7 @@ c2 = 3000.0
 c_max = 5000.0
 fd_max = 2500.0
 fd_min = 0
+c_off = 350.0
 constraint_rms = "band"
 """
 
@@ -36,8 +37,8 @@ def test_defaults() -> None:
     assert s.car == sa.QuarterCar()
     assert [n for n, _ in s.roads] == ["asphalt", "concrete", "rough"]
     assert s.bands == sa.PAPER_BANDS
-    assert (s.speed, s.c1, s.c2, s.c_max, s.fd_max, s.fd_min, s.constraint_rms) == (
-        20.0, 1000.0, 4000.0, 4000.0, None, None, "full",
+    assert (s.speed, s.c1, s.c2, s.c_max, s.fd_max, s.fd_min, s.c_off, s.constraint_rms) == (
+        20.0, 1000.0, 4000.0, 4000.0, None, None, None, "full",
     )
 
 
@@ -50,8 +51,8 @@ def test_toml(tmp_path: Path) -> None:
     assert s.roads[1][1] == sa.Road.iso8608("C")
     assert s.roads[2][1] == sa.Road(a=0.3, sigma=0.008)
     assert s.bands == ((0.0, 4.0), (4.0, 8.0), (8.0, None))
-    assert (s.speed, s.c1, s.c2, s.c_max, s.fd_max, s.fd_min, s.constraint_rms) == (
-        25.0, 800.0, 3000.0, 5000.0, 2500.0, 0.0, "band",
+    assert (s.speed, s.c1, s.c2, s.c_max, s.fd_max, s.fd_min, s.c_off, s.constraint_rms) == (
+        25.0, 800.0, 3000.0, 5000.0, 2500.0, 0.0, 350.0, "band",
     )
 
 
@@ -67,6 +68,7 @@ def test_json_equals_toml(tmp_path: Path) -> None:
             "c_max": 5000.0,
             "fd_max": 2500.0,
             "fd_min": 0,
+            "c_off": 350.0,
             "constraint_rms": "band",
         },
     }
@@ -100,6 +102,9 @@ def test_overrides_win_over_the_file(tmp_path: Path) -> None:
         ({"settings": {"c1": 0.0, "c2": 0.0}}, "undamped"),
         ({"settings": {"c_max": 0.0}}, r"settings.c_max must be positive"),
         ({"settings": {"fd_max": -5.0}}, r"settings.fd_max must be >= 0"),
+        ({"settings": {"c_off": -5.0}}, r"settings.c_off must be finite and >= 0"),
+        ({"settings": {"c_off": math.inf}}, r"settings.c_off must be finite and >= 0"),
+        ({"settings": {"c_off": "high"}}, r"settings.c_off must be a number"),
         ({"settings": {"constraint_rms": "partial"}}, r"settings.constraint_rms must be 'full' or 'band'"),
         ({"settings": {"roads": "asphalt"}}, r"settings.roads must be a non-empty list"),
         ({"settings": {"roads": []}}, r"settings.roads must be a non-empty list"),

@@ -28,6 +28,7 @@ _SETTINGS_FLAGS = (
     "c_max",
     "fd_max",
     "fd_min",
+    "c_off",
     "constraint_rms",
 )
 
@@ -60,6 +61,7 @@ def _schedule(s: Settings, quiet: bool, roads: Optional[List[Tuple[str, Any]]] =
         bands=list(s.bands),
         fd_max=d["fd_max"] if s.fd_max is None else s.fd_max,
         fd_min=d["fd_min"] if s.fd_min is None else s.fd_min,
+        c_off=d["c_off"] if s.c_off is None else s.c_off,
         c_max=s.c_max,
         constraint_rms=s.constraint_rms,
         progress=not quiet,
@@ -89,9 +91,11 @@ def schedule_table(sched: Any) -> str:
 
 def _settings_line(sched: Any) -> str:
     st = sched.settings
+    off = f" + {st['c_off']:g} Ns/m x RMS(v_rel)" if st["c_off"] else ""
     return (
         f"{sched.car!r} at {st['speed']:g} m/s; Fd_max = {st['fd_max']:g} N, Fd_min = "
-        f"{st['fd_min']:g} N, c in [0, {st['c_max']:g}] Ns/m, constraint RMS: {st['constraint_rms']}"
+        f"{st['fd_min']:g} N{off}, c in [0, {st['c_max']:g}] Ns/m, constraint RMS: "
+        f"{st['constraint_rms']}"
     )
 
 
@@ -143,7 +147,8 @@ def _paper_figures(sched: Any, out: Path) -> List[Path]:
     written.append(_save(fig, out / "figure3.png"))
     name, road = sched.roads[0]
     base = baselines(
-        sched.car, road, st["speed"], st["fd_max"], st["fd_min"], st["c_max"], st["constraint_rms"]
+        sched.car, road, st["speed"], st["fd_max"], st["fd_min"], st["c_max"], st["constraint_rms"],
+        c_off=st["c_off"],
     )
     so = base["static_optimal"]
     curves = {
@@ -179,9 +184,11 @@ def _pareto_figure(sched: Any, points: int = 13) -> Any:
     n = len(sched.roads)
     fig, axes = new_figure(ncols=n, figsize=(4.2 * n, 3.8), layout="constrained")
     for ax, (name, road) in zip(np.atleast_1d(axes), sched.roads):
-        front = pareto_front(sched.car, road, st["speed"], None, points, None, *limits)
+        front = pareto_front(
+            sched.car, road, st["speed"], None, points, None, *limits, c_off=st["c_off"]
+        )
         ax.plot(front["dynamic_load_rms"], front["sprung_accel_rms"], "o-", ms=3, label="Pareto front")
-        base = baselines(sched.car, road, st["speed"], *limits)
+        base = baselines(sched.car, road, st["speed"], *limits, c_off=st["c_off"])
         for label, (c1, c2), marker in (
             (f"passive c = {base['passive']:.0f}", (base["passive"], 0.0), "s"),
             ("static optimal", (base["static_optimal"].c1, base["static_optimal"].c2), "^"),

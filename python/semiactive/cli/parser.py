@@ -41,6 +41,12 @@ def _optimiser_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--fd-max", type=float, metavar="N", help="maximum damper force [N]")
     g.add_argument("--fd-min", type=float, metavar="N", help="minimum damper force [N]")
     g.add_argument(
+        "--c-off",
+        type=float,
+        metavar="NS/M",
+        help="off-state damping [Ns/m]: the minimum force becomes fd_min + c_off RMS(v_rel) (0)",
+    )
+    g.add_argument(
         "--constraint-rms",
         choices=("full", "band"),
         help="RMS values in the constraints: full band or band-limited (full)",
