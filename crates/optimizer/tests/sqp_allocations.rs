@@ -23,8 +23,9 @@ fn iterations_without_clarabel_allocate_nothing() {
     let mut solver = SqpSolver::new(SqpSettings::default()).unwrap();
     let first = solver.solve(&a, &x0).unwrap();
     assert_eq!(first.status, SqpStatus::Converged);
-    // HS71 needs Clarabel for its first QP only (the active set does not change afterwards).
-    assert_eq!(first.qp_interior_point_solves, 1, "{first:?}");
+    // HS71 needs no Clarabel solve: its first QP is solved by the dual active-set method, the
+    // later ones on the remembered active set (which does not change afterwards).
+    assert_eq!(first.qp_interior_point_solves, 0, "{first:?}");
 
     // dhat counts every thread's allocations (the test harness's too), so a sporadic foreign one
     // may land in a window; our own would land there in every repetition. Take the minimum.
@@ -51,7 +52,7 @@ fn iterations_without_clarabel_allocate_nothing() {
     }
     let per_iteration = least.unwrap();
     assert!(per_iteration.iter().all(|&n| n == 0), "allocations per iteration: {per_iteration:?}");
-    // The whole second solve: Clarabel's first QP, plus the solution's vectors.
+    // The whole second solve: the returned solution's vectors only.
     println!(
         "allocations: whole solve {}, up to the first accepted step {}, per later iteration {:?}",
         after - before,

@@ -54,6 +54,7 @@
 //! ```
 
 mod bfgs;
+mod dual_active_set;
 mod error;
 mod iteration;
 mod kkt;

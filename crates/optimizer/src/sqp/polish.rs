@@ -100,6 +100,30 @@ impl Polisher {
         self.warm && self.solve_on_active_set(qp, v, s, z)
     }
 
+    /// Solves the QP on the given active `rows` (sorted; e.g. found by the dual active-set
+    /// method) with the checks of the module docs; on success writes `(v, s, z)` and remembers
+    /// the set, like an accepted polish.
+    pub(crate) fn solve_on_rows(
+        &mut self,
+        qp: &CscQp<'_>,
+        rows: &[usize],
+        v: &mut [f64],
+        s: &mut [f64],
+        z: &mut [f64],
+    ) -> bool {
+        self.warm = false;
+        if rows.len() > qp.num_vars {
+            return false;
+        }
+        self.active.clear();
+        self.position[..qp.num_rows].fill(NONE);
+        for &row in rows {
+            self.position[row] = self.active.len();
+            self.active.push(row);
+        }
+        self.solve_on_active_set(qp, v, s, z)
+    }
+
     /// Polishes `(v, s, z)` in place; returns whether the polished solution was accepted.
     pub(crate) fn polish(
         &mut self,

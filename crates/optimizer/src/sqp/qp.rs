@@ -20,7 +20,15 @@
 //! problem that measures how far the linearised violation can be reduced.
 //!
 //! Clarabel form: `min 1/2 v^T P v + q^T v` s.t. `A v + s = b`, `s` in a zero cone (equalities
-//! and fixed variables) times a nonnegative cone. One `DefaultSolver` per form is created at the
+//! and fixed variables) times a nonnegative cone. A QP is solved, in this order, (1) on the
+//! active set remembered from the previous QP of the same form (`polish.rs`), (2) for the plain
+//! form, by the dense dual active-set method of Goldfarb and Idnani (`dual_active_set.rs`), and
+//! (3) by Clarabel; (1) and (2) are accepted only if the result passes the polisher's optimality
+//! checks, and far from an SQP solution (2) leaves degenerate solutions to Clarabel. For the
+//! small problems of the SQP (1) and (2) cost a few dense factorisations, Clarabel a few hundred
+//! thousand instructions (its set-up, timers and some ten interior-point iterations), so
+//! Clarabel is the fallback (the elastic form, whose `P` is singular in the elastic variables;
+//! infeasible or ill-conditioned QPs). One `DefaultSolver` per form is created at the
 //! first solve and updated in place afterwards (`presolve_enable = false`, equilibration off: its
 //! scaling would be frozen at the first data), dense blocks in CSC with structural zeros kept.
 //! Instead, every solve scales each row of `A` to unit infinity norm and the objective by
@@ -40,6 +48,7 @@ use clarabel::solver::{
 };
 use nalgebra::{DMatrix, DVector};
 
+use super::dual_active_set::DualActiveSet;
 use super::polish::{CscQp, Polisher};
 use super::solution::Multipliers;
 
@@ -113,6 +122,31 @@ enum Entry {
 const NONE: usize = usize::MAX;
 /// Steps below this, relative to `max(1, ||x||_inf)`, let polishing resolve ambiguous rows.
 const SMALL_STEP: f64 = 1e-3;
+/// Scaled multiplier or slack below which a row of an active-set solution is degenerate.
+const DEGENERATE: f64 = 1e-6;
+
+/// The scaled QP data of a layout in the polisher's form.
+fn csc<'a>(
+    l: &'a Layout,
+    p_nz: &'a [f64],
+    a_nz: &'a [f64],
+    q: &'a [f64],
+    b: &'a [f64],
+) -> CscQp<'a> {
+    CscQp {
+        num_vars: l.num_vars,
+        num_rows: l.num_rows,
+        num_zero_rows: l.num_zero_rows,
+        p_colptr: &l.p_colptr,
+        p_rowval: &l.p_rowval,
+        p_nz,
+        a_colptr: &l.a_colptr,
+        a_rowval: &l.a_rowval,
+        a_nz,
+        q,
+        b,
+    }
+}
 
 /// The fixed structure of a QP form for one problem shape.
 #[derive(Clone, Debug)]
@@ -312,10 +346,15 @@ pub(crate) struct QpSubproblem {
     cholesky: DMatrix<f64>,
     /// Active-set polishing scratch.
     polisher: Polisher,
+    /// The dual active-set method (plain form only) and the working set it found.
+    dual: DualActiveSet,
+    working_set: Vec<usize>,
     /// Number of solves whose interior-point solution was replaced by the polished one.
     pub(crate) polished: usize,
     /// Number of solves done on the remembered active set, without Clarabel.
     pub(crate) warm_solves: usize,
+    /// Number of solves done by the dual active-set method, without Clarabel.
+    pub(crate) active_set_solves: usize,
     /// Number of Clarabel solves (including fallback retries).
     pub(crate) clarabel_solves: usize,
     /// Number of QP solves run (including retries).
@@ -349,8 +388,11 @@ impl QpSubproblem {
             residual: vec![0.0; nv.max(m)],
             cholesky: if m == 0 { DMatrix::zeros(nv, nv) } else { DMatrix::zeros(0, 0) },
             polisher: Polisher::new(nv, m),
+            dual: DualActiveSet::new(nv, m),
+            working_set: Vec::with_capacity(nv),
             polished: 0,
             warm_solves: 0,
+            active_set_solves: 0,
             clarabel_solves: 0,
             solves: 0,
             layout,
@@ -626,6 +668,15 @@ impl QpSubproblem {
             self.extract(input, step);
             return QpOutcome::Solved;
         }
+        if self.settings.warm_start
+            && self.layout.form == QpForm::Plain
+            && self.solve_dual_active_set(input)
+        {
+            self.active_set_solves += 1;
+            self.solves += 1;
+            self.extract(input, step);
+            return QpOutcome::Solved;
+        }
         let status = self.run_primary();
         let mut outcome = self.classify(status);
         let infeasible_elastic =
@@ -654,38 +705,48 @@ impl QpSubproblem {
     }
 
     fn solve_warm(&mut self) -> bool {
-        let l = &self.layout;
-        let qp = CscQp {
-            num_vars: l.num_vars,
-            num_rows: l.num_rows,
-            num_zero_rows: l.num_zero_rows,
-            p_colptr: &l.p_colptr,
-            p_rowval: &l.p_rowval,
-            p_nz: &self.p_nz,
-            a_colptr: &l.a_colptr,
-            a_rowval: &l.a_rowval,
-            a_nz: &self.a_nz,
-            q: &self.q,
-            b: &self.b,
-        };
+        let qp = csc(&self.layout, &self.p_nz, &self.a_nz, &self.q, &self.b);
         self.polisher.solve_warm(&qp, &mut self.v, &mut self.s, &mut self.z)
     }
 
-    fn polish(&mut self, resolve_ambiguous: bool) {
+    /// The plain QP by the dual active-set method (`dual_active_set.rs`), verified by the
+    /// polisher. Far from an SQP solution (a step above `SMALL_STEP`) a degenerate solution (an
+    /// active row with a multiplier, or an inactive row with a slack, below `DEGENERATE`) is left
+    /// to Clarabel, whose interior-point step keeps off such rows (see `polish.rs`).
+    fn solve_dual_active_set(&mut self, input: &QpInput<'_>) -> bool {
+        let qp = csc(&self.layout, &self.p_nz, &self.a_nz, &self.q, &self.b);
+        if !self.dual.solve(&qp, &mut self.working_set)
+            || !self.polisher.solve_on_rows(
+                &qp,
+                &self.working_set,
+                &mut self.v,
+                &mut self.s,
+                &mut self.z,
+            )
+        {
+            return false;
+        }
         let l = &self.layout;
-        let qp = CscQp {
-            num_vars: l.num_vars,
-            num_rows: l.num_rows,
-            num_zero_rows: l.num_zero_rows,
-            p_colptr: &l.p_colptr,
-            p_rowval: &l.p_rowval,
-            p_nz: &self.p_nz,
-            a_colptr: &l.a_colptr,
-            a_rowval: &l.a_rowval,
-            a_nz: &self.a_nz,
-            q: &self.q,
-            b: &self.b,
-        };
+        let step_norm = self.v[..l.n].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        if step_norm > SMALL_STEP * input.x.amax().max(1.0) {
+            let degenerate = (l.num_zero_rows..l.num_rows).any(|row| {
+                let active = self.s[row] == 0.0;
+                if active {
+                    self.z[row] <= DEGENERATE
+                } else {
+                    self.s[row] <= DEGENERATE * (1.0 + self.b[row].abs())
+                }
+            });
+            if degenerate {
+                self.polisher.forget();
+                return false;
+            }
+        }
+        true
+    }
+
+    fn polish(&mut self, resolve_ambiguous: bool) {
+        let qp = csc(&self.layout, &self.p_nz, &self.a_nz, &self.q, &self.b);
         if self.polisher.polish(&qp, resolve_ambiguous, &mut self.v, &mut self.s, &mut self.z) {
             self.polished += 1;
         }

@@ -74,8 +74,9 @@ pub struct SqpSettings {
     /// Gap and feasibility tolerance of the Clarabel QP solves. Default `1e-10`.
     pub qp_tol: f64,
     /// Solve each QP first on the active set of the previous QP of the same form (one dense
-    /// KKT solve, accepted only if it satisfies the QP's optimality conditions), and call Clarabel
-    /// only when that fails. `false` sends every QP to Clarabel. Default `true`.
+    /// KKT solve), then (plain QPs) by a dense dual active-set method, each accepted only if it
+    /// satisfies the QP's optimality conditions, and call Clarabel only when both fail. `false`
+    /// sends every QP to Clarabel. Default `true`.
     pub qp_warm_start: bool,
     /// Ask the problem for derivatives together with the values at every trial point (one
     /// `evaluate` call per point, for problems that compute both in one go); otherwise
