@@ -9,12 +9,13 @@
 //! Workloads: `hs71` (one SQP solve of HS71 with a reused solver);
 //! `band` (one band solve: rough road, 4-8 Hz, default settings, reused `BandOptimizer`),
 //! `schedule` (the paper schedule, 3 roads x 4 bands), `grid` (the 7 x 7 seeding-grid
-//! evaluations of that band problem).
+//! evaluations of that band problem); `stats` (SQP counts per cell and start) and `json` (the
+//! paper schedule under four settings, for before/after comparisons) print results.
 
 use std::hint::black_box;
 
 use semiactive_optimizer::damping::{
-    BandOptimizer, BandPolicy, BandProblem, DampingSchedule, DampingSettings,
+    BandOptimizer, BandPolicy, BandProblem, DampingSchedule, DampingSettings, RmsScope,
 };
 use semiactive_optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, DMatrix, DVector, Evaluation, EvaluationRequest,
@@ -123,6 +124,18 @@ fn main() {
                         black_box(p.measure(c1, c2).ok());
                     }
                 }
+            }
+        }
+        "json" => {
+            // the paper schedule under a few settings, as JSON: for before/after comparisons
+            let variants = [
+                settings.clone(),
+                DampingSettings { constraint_rms: RmsScope::Band, ..settings.clone() },
+                DampingSettings { fd_min: 0.0, fd_max: f64::INFINITY, ..settings.clone() },
+                DampingSettings { speed: 12.0, seed_grid: 9, starts: 4, ..settings.clone() },
+            ];
+            for s in &variants {
+                println!("{}", DampingSchedule::paper(s).expect("ok").to_json().expect("json"));
             }
         }
         "stats" => {

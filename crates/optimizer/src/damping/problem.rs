@@ -234,11 +234,19 @@ impl BandProblem {
     /// [`ModelError`] for `c1 = c2 = 0` or negative coefficients.
     pub fn measure(&self, c1: f64, c2: f64) -> Result<Measurement, ModelError> {
         let r = RandomResponse::new(&self.car, &self.road, self.speed, Damping::new(c1, c2)?)?;
-        let band = r.variance_gradients(self.policy.band);
-        let constraint_band = match self.scope {
-            RmsScope::Band => band,
-            RmsScope::FullBand if self.policy.band.is_full() => band,
-            RmsScope::FullBand => r.variance_gradients(Band::FULL),
+        let band = self.policy.band;
+        // Full-band constraints over a narrower band need only the objective (and the capped
+        // output) in the band: one output's residues instead of six.
+        let (objective, constraint_band, capped) = match self.scope {
+            RmsScope::FullBand if !band.is_full() => (
+                r.variance_gradient(self.policy.objective, band),
+                r.variance_gradients(Band::FULL),
+                self.cap.map(|c| r.variance_gradient(c.output, band)),
+            ),
+            _ => {
+                let all = r.variance_gradients(band);
+                (all[self.policy.objective], all, self.cap.map(|c| all[c.output]))
+            }
         };
         let v = constraint_band[Output::RelVelocity].rms();
         let s = constraint_band[Output::SprungVelocity].rms();
@@ -248,11 +256,11 @@ impl BandProblem {
             d_c2: c1 * v.d_c2 + s.value + c2 * s.d_c2,
         };
         Ok(Measurement {
-            objective: band[self.policy.objective],
+            objective,
             rms_force,
             rms_rattle_space: constraint_band[Output::RattleSpace].rms(),
             rms_tyre_deflection: constraint_band[Output::TyreDeflection].rms(),
-            capped: self.cap.map(|c| band[c.output]),
+            capped,
         })
     }
 
