@@ -222,10 +222,10 @@ impl BandOptimizer {
 }
 
 /// Objective and violation (sum of negative margins) at scaled `x`; `None` where the model is
-/// undefined.
+/// undefined. Values only: no gradients are needed to rank points.
 fn score(problem: &BandProblem, x: [f64; 2]) -> Option<Candidate> {
     let c_max = problem.c_max();
-    let m = problem.measure(x[0] * c_max, x[1] * c_max).ok()?;
+    let m = problem.measure_values(x[0] * c_max, x[1] * c_max).ok()?;
     let violation = problem
         .active_constraints()
         .iter()

@@ -264,6 +264,38 @@ impl BandProblem {
         })
     }
 
+    /// The values of [`BandProblem::measure`] without the gradients (their fields are zero):
+    /// the same closed forms in plain `f64` arithmetic, for the seeding grid, which ranks points
+    /// by value only.
+    ///
+    /// # Errors
+    /// As [`BandProblem::measure`].
+    pub(crate) fn measure_values(&self, c1: f64, c2: f64) -> Result<Measurement, ModelError> {
+        let r = RandomResponse::new(&self.car, &self.road, self.speed, Damping::new(c1, c2)?)?;
+        let band = self.policy.band;
+        let (objective, constraint_band, capped) = match self.scope {
+            RmsScope::FullBand if !band.is_full() => (
+                r.variance(self.policy.objective, band),
+                r.variances(Band::FULL),
+                self.cap.map(|c| r.variance(c.output, band)),
+            ),
+            _ => {
+                let all = r.variances(band);
+                (all[self.policy.objective], all, self.cap.map(|c| all[c.output]))
+            }
+        };
+        let value = |v: f64| VarianceGradient { value: v, d_c1: 0.0, d_c2: 0.0 };
+        let rms = |o: Output| value(constraint_band[o].sqrt());
+        let (v, s) = (rms(Output::RelVelocity).value, rms(Output::SprungVelocity).value);
+        Ok(Measurement {
+            objective: value(objective),
+            rms_force: value(c1 * v + c2 * s),
+            rms_rattle_space: rms(Output::RattleSpace),
+            rms_tyre_deflection: rms(Output::TyreDeflection),
+            capped: capped.map(value),
+        })
+    }
+
     /// The scaled objective `f = variance / scale` at scaled `x` and its gradient in `x`.
     fn scaled(&self, m: &Measurement) -> (f64, [f64; 2]) {
         let k = self.c_max / self.objective_scale;
