@@ -63,17 +63,23 @@ use super::status::SqpStatus;
 /// A reusable SQP solver. It keeps its work space (vectors, the quasi-Newton matrix and the
 /// Clarabel QP solvers) between solves, so that repeated solves of problems of the same shape
 /// (same `n`, `m_I`, `m_E` and the same pattern of finite and fixed bounds), such as a multi-start,
-/// allocate nothing beyond Clarabel's own per-solve work.
+/// allocate nothing beyond Clarabel's own per-solve work. The work spaces of the four most
+/// recently solved shapes are kept, so that alternating shapes (the bands of a damping schedule
+/// have two or four constraints) do not rebuild them.
 pub struct SqpSolver {
     settings: SqpSettings,
-    workspace: Option<Workspace>,
+    /// Most recently used first.
+    workspaces: Vec<Workspace>,
 }
+
+/// Number of problem shapes whose work spaces a solver keeps.
+const WORK_SPACES: usize = 4;
 
 impl std::fmt::Debug for SqpSolver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("SqpSolver")
             .field("settings", &self.settings)
-            .field("has_workspace", &self.workspace.is_some())
+            .field("workspaces", &self.workspaces.len())
             .finish()
     }
 }
@@ -103,7 +109,7 @@ impl SqpSolver {
     /// A solver with validated `settings`.
     pub fn new(settings: SqpSettings) -> Result<Self, SettingsError> {
         settings.validate()?;
-        Ok(Self { settings, workspace: None })
+        Ok(Self { settings, workspaces: Vec::with_capacity(WORK_SPACES) })
     }
 
     /// The settings in use.
@@ -114,8 +120,8 @@ impl SqpSolver {
     /// Replaces the settings (validated); the work space is kept.
     pub fn set_settings(&mut self, settings: SqpSettings) -> Result<(), SettingsError> {
         settings.validate()?;
-        if let Some(ws) = self.workspace.as_mut() {
-            let qp = qp_settings(&settings);
+        let qp = qp_settings(&settings);
+        for ws in &mut self.workspaces {
             ws.qp.plain.set_settings(qp);
             ws.qp.elastic.set_settings(qp);
         }
@@ -178,14 +184,20 @@ impl SqpSolver {
             }
         }
 
-        let reuse = self
-            .workspace
-            .as_ref()
-            .is_some_and(|ws| ws.n == n && ws.qp.plain.matches(mi, me, &lower, &upper));
-        if !reuse {
-            self.workspace = Some(Workspace::new(n, mi, me, &lower, &upper, &self.settings));
+        match self
+            .workspaces
+            .iter()
+            .position(|ws| ws.n == n && ws.qp.plain.matches(mi, me, &lower, &upper))
+        {
+            Some(0) => {}
+            Some(k) => self.workspaces[..=k].rotate_right(1),
+            None => {
+                self.workspaces.truncate(WORK_SPACES - 1);
+                self.workspaces
+                    .insert(0, Workspace::new(n, mi, me, &lower, &upper, &self.settings));
+            }
         }
-        let ws = self.workspace.as_mut().expect("work space was just ensured");
+        let ws = &mut self.workspaces[0];
         ws.point.lower.copy_from(&lower);
         ws.point.upper.copy_from(&upper);
         let mut run = Run {
