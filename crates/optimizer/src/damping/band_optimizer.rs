@@ -70,6 +70,24 @@ impl BandOptimizer {
         &self.settings
     }
 
+    /// Replaces the settings (validated). The SQP solver and its work spaces are kept when the
+    /// SQP settings are unchanged (a sweep over speeds), and rebuilt otherwise; results do not
+    /// depend on what the optimiser solved before.
+    ///
+    /// # Errors
+    /// [`DampingError`] naming a bad setting (the optimiser is then unchanged).
+    pub fn set_settings(&mut self, settings: DampingSettings) -> Result<(), DampingError> {
+        if settings == self.settings {
+            return Ok(());
+        }
+        settings.validate()?;
+        if settings.sqp != self.settings.sqp {
+            self.solver = SqpSolver::new(settings.sqp.clone())?;
+        }
+        self.settings = settings;
+        Ok(())
+    }
+
     /// The optimal `(c1, c2)` for `car` on `road` in the band of `policy`.
     ///
     /// # Errors

@@ -13,7 +13,9 @@
 //!   fixed-size table (and as Rust `const` source or a C header);
 //! - [`Baselines`], [`compare_bands`]: passive, best passive and static-optimal references, and
 //!   the per-band comparison behind the paper's Figures 5 and 6;
-//! - [`pareto_front`]: the comfort vs road-holding trade-off per road and band.
+//! - [`pareto_front`]: the comfort vs road-holding trade-off per road and band;
+//! - [`Sweep`]: many vehicles and speeds in one call (schedules, band problems, variance grids),
+//!   in parallel across cores.
 
 mod band_optimizer;
 mod baseline;
@@ -24,6 +26,7 @@ mod problem;
 mod result;
 mod schedule;
 mod settings;
+mod sweep;
 
 pub use band_optimizer::{BandOptimizer, MARGIN_TOL, optimize_band};
 pub use baseline::{
@@ -37,3 +40,4 @@ pub use problem::{BandProblem, DampingFamily, Measurement, OutputCap};
 pub use result::{BandOptimum, BandStatus, BoundSide, ConstraintReport};
 pub use schedule::{DampingSchedule, NamedRoad};
 pub use settings::{BandPolicy, DampingSettings, RmsScope};
+pub use sweep::{BandCase, DesignPoint, Sweep, SweepError, VarianceGrid};
