@@ -70,19 +70,14 @@ impl BandOptimizer {
         &self.settings
     }
 
-    /// Replaces the settings (validated). The SQP solver and its work spaces are kept when the
-    /// SQP settings are unchanged (a sweep over speeds), and rebuilt otherwise; results do not
-    /// depend on what the optimiser solved before.
+    /// Replaces the settings (validated); the SQP solver and its work space are kept.
     ///
     /// # Errors
-    /// [`DampingError`] naming a bad setting (the optimiser is then unchanged).
+    /// [`DampingError`] naming a bad setting.
     pub fn set_settings(&mut self, settings: DampingSettings) -> Result<(), DampingError> {
-        if settings == self.settings {
-            return Ok(());
-        }
         settings.validate()?;
         if settings.sqp != self.settings.sqp {
-            self.solver = SqpSolver::new(settings.sqp.clone())?;
+            self.solver.set_settings(settings.sqp.clone())?;
         }
         self.settings = settings;
         Ok(())
@@ -200,7 +195,7 @@ impl BandOptimizer {
                 ConstraintReport {
                     constraint: c,
                     value: BandProblem::quantity(&m, c).value,
-                    limit: problem.limit(c),
+                    limit: problem.limit(&m, c).value,
                     margin,
                     satisfied: margin >= -MARGIN_TOL,
                     active: margin.abs() <= MARGIN_TOL,
