@@ -91,6 +91,14 @@ pub fn report(plan: Plan) -> String {
         band_agreement =
             band_agreement.max(rel(quadrature(&car, &road, C1, C2, o, band), closed_band[o].value));
     }
+    // gradients by central differences of the Lyapunov solve, against our exact full-band ones
+    let ly = with_differences(|a, b| lyapunov(&car, &road, a, b));
+    let mut full_grad_agreement: f64 = 0.0;
+    for o in Output::ALL {
+        let g = closed_full[o];
+        let (d1, d2) = ((ly[1][o] - ly[2][o]) / (2.0 * H), (ly[3][o] - ly[4][o]) / (2.0 * H));
+        full_grad_agreement = full_grad_agreement.max(rel(d1, g.d_c1)).max(rel(d2, g.d_c2));
+    }
     let fd = with_differences(|a, b| quadrature(&car, &road, a, b, Output::SprungAccel, band));
     let fd_grad = [(fd[1] - fd[2]) / (2.0 * H), (fd[3] - fd[4]) / (2.0 * H)];
     let exact = closed_band[Output::SprungAccel];
@@ -124,7 +132,7 @@ pub fn report(plan: Plan) -> String {
                 .iter()
                 .sum()
             }),
-            agreement: full_agreement,
+            agreement: full_grad_agreement,
         },
         Line {
             name: "one variance, one band (sprung_accel, 4-8 Hz)",
@@ -180,9 +188,10 @@ pub fn report(plan: Plan) -> String {
         ));
     }
     out.push_str(
-        "\nThe last column compares values (gradient rows: the central-difference gradient of \
-         sprung_accel over 4-8 Hz by quadrature against our exact one; the full-band rows show the \
-         value agreement of both references).\n\n",
+        "\nLast column: the largest relative difference of the references from ours, over the six \
+         outputs: values in the value rows; in the gradient rows the central-difference \
+         gradients (full band: of the Lyapunov solve; band: of sprung_accel by quadrature) against \
+         our exact ones.\n\n",
     );
     out
 }
