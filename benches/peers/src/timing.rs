@@ -9,7 +9,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 /// Aimed-for duration of one sample.
-pub const SAMPLE_TARGET: Duration = Duration::from_micros(200);
+pub const SAMPLE_TARGET: Duration = Duration::from_micros(500);
 
 /// How long and how often to measure.
 #[derive(Debug, Clone, Copy)]
@@ -21,8 +21,8 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The full plan: 51 samples, at most 0.5 s per measurement.
-    pub const FULL: Plan = Plan { samples: 51, budget: Duration::from_millis(500) };
+    /// The full plan: 101 samples, at most 1 s per measurement.
+    pub const FULL: Plan = Plan { samples: 101, budget: Duration::from_millis(1000) };
     /// A quick plan for smoke runs: 7 samples, at most 50 ms.
     pub const QUICK: Plan = Plan { samples: 7, budget: Duration::from_millis(50) };
 }

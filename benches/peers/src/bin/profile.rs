@@ -87,6 +87,74 @@ impl NonlinearProgram for Hs71 {
     }
 }
 
+/// Any HS problem through the SQP traits (values and derivatives computed in one `evaluate`).
+struct HsProgram<'a>(&'a semiactive_hs_suite::HsProblem);
+
+impl ProblemSize for HsProgram<'_> {
+    type Error = std::convert::Infallible;
+    fn num_variables(&self) -> usize {
+        self.0.n
+    }
+    fn num_inequalities(&self) -> usize {
+        self.0.num_ineq
+    }
+    fn num_equalities(&self) -> usize {
+        self.0.num_eq
+    }
+}
+impl Objective for HsProgram<'_> {
+    fn objective(&self, x: &DVector<f64>) -> Result<f64, Self::Error> {
+        Ok((self.0.objective)(x.as_slice()))
+    }
+}
+impl Gradient for HsProgram<'_> {
+    fn gradient(&self, x: &DVector<f64>, g: &mut DVector<f64>) -> Result<(), Self::Error> {
+        (self.0.gradient)(x.as_slice(), g.as_mut_slice());
+        Ok(())
+    }
+}
+impl Constraints for HsProgram<'_> {}
+impl ConstraintJacobian for HsProgram<'_> {}
+impl Bounds for HsProgram<'_> {
+    fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
+        lower.as_mut_slice().copy_from_slice(&self.0.lower);
+        upper.as_mut_slice().copy_from_slice(&self.0.upper);
+    }
+}
+impl NonlinearProgram for HsProgram<'_> {
+    fn evaluate(
+        &self,
+        x: &DVector<f64>,
+        request: EvaluationRequest,
+        out: &mut Evaluation,
+    ) -> Result<(), Self::Error> {
+        let p = self.0;
+        let (n, me, m) = (p.n, p.num_eq, p.num_eq + p.num_ineq);
+        if request.values() {
+            let mut c = vec![0.0; m];
+            out.objective = (p.objective)(x.as_slice());
+            (p.constraints)(x.as_slice(), &mut c);
+            out.equalities.as_mut_slice().copy_from_slice(&c[..me]);
+            out.inequalities.as_mut_slice().copy_from_slice(&c[me..]);
+        }
+        if request.derivatives() {
+            let mut jac = vec![0.0; m * n];
+            (p.gradient)(x.as_slice(), out.gradient.as_mut_slice());
+            (p.constraint_jacobian)(x.as_slice(), &mut jac);
+            for i in 0..m {
+                for j in 0..n {
+                    if i < me {
+                        out.equality_jacobian[(i, j)] = jac[i * n + j];
+                    } else {
+                        out.inequality_jacobian[(i - me, j)] = jac[i * n + j];
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let what = args.first().map_or("band", String::as_str);
@@ -136,6 +204,32 @@ fn main() {
             ];
             for s in &variants {
                 println!("{}", DampingSchedule::paper(s).expect("ok").to_json().expect("json"));
+            }
+        }
+        "hs" => {
+            // one HS problem: counts of one solve, then `count` solves for the profiler
+            let number: u32 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(108);
+            let p = semiactive_hs_suite::by_number(number).expect("transcribed");
+            let problem = HsProgram(&p);
+            let x0 = DVector::from_vec(
+                p.x0.iter()
+                    .zip(p.lower.iter().zip(&p.upper))
+                    .map(|(&x, (&l, &u))| x.max(l).min(u))
+                    .collect(),
+            );
+            let mut solver = SqpSolver::new(SqpSettings::default()).expect("valid");
+            let s = solver.solve(&problem, &x0).expect("valid");
+            eprintln!(
+                "HS{number}: {:?} it {} nf {} ng {} qp {} clarabel {}",
+                s.status,
+                s.iterations,
+                s.function_evaluations,
+                s.gradient_evaluations,
+                s.qp_solves,
+                s.qp_interior_point_solves
+            );
+            for _ in 1..count {
+                black_box(solver.solve(&problem, &x0).expect("valid"));
             }
         }
         "stats" => {
