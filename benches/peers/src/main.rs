@@ -6,6 +6,8 @@
 //!    `sqp-craft-solver` (dense-BFGS SQP, Clarabel QPs) and `slsqp` (NLopt's SLSQP in Rust).
 //! 2. The same three on the damping problem: the 12 cells of the paper schedule, 3 starts each.
 //! 3. Variance evaluation per call: our closed forms against a Lyapunov solve and quadrature.
+//! 4. The thread scaling of `damping::Sweep` (1 and 2 threads) against the machine's own
+//!    two-thread ceiling measured in the same rounds.
 //!
 //! Run (from the repository root):
 //!
@@ -18,6 +20,7 @@
 mod damping;
 mod hs;
 mod problem;
+mod scaling;
 mod solvers;
 mod timing;
 mod variance;
@@ -49,8 +52,8 @@ fn main() {
         args.iter().map(String::as_str).filter(|a| !a.starts_with("--")).collect();
     let wanted = |s: &str| sections.is_empty() || sections.contains(&s);
     for s in &sections {
-        if !["hs", "damping", "variance"].contains(s) {
-            eprintln!("unknown section {s:?}: expected hs, damping or variance");
+        if !["hs", "damping", "variance", "scaling"].contains(s) {
+            eprintln!("unknown section {s:?}: expected hs, damping, variance or scaling");
             std::process::exit(2);
         }
     }
@@ -76,6 +79,9 @@ fn main() {
     }
     if wanted("variance") {
         println!("{}", variance::report(plan));
+    }
+    if wanted("scaling") {
+        println!("{}", scaling::report(if quick { 3 } else { 21 }));
     }
     println!("Load average at the end: {}.", load());
 }
