@@ -11,9 +11,10 @@
 //!
 //! The work is split into independent items (one band optimisation; one row of a variance grid)
 //! that the pool's workers take one at a time in any order, each worker thread reusing one
-//! [`BandOptimizer`] (so its SQP work spaces) across the items it takes. Every optimisation starts from the same reset
-//! state whatever ran before on the worker, and results are gathered in input order, so the
-//! output is identical for any number of threads (and to the serial APIs). Input is validated
+//! [`BandOptimizer`] (so its SQP work spaces) across the items it takes. Every optimisation
+//! starts from the same reset state whatever ran before on the worker, and results are gathered
+//! in input order, so the output is identical for any number of threads (and to the serial
+//! APIs). Input is validated
 //! before any work starts; the error names the first bad item.
 //!
 //! Units as everywhere: SI, speeds in m/s, coefficients in Ns/m, bands in Hz.

@@ -24,13 +24,14 @@
 //! active set remembered from the previous QP of the same form (`polish.rs`), (2) for the plain
 //! form, by the dense dual active-set method of Goldfarb and Idnani (`dual_active_set.rs`), and
 //! (3) by Clarabel; (1) and (2) are accepted only if the result passes the polisher's optimality
-//! checks, and far from an SQP solution (2) leaves degenerate solutions to Clarabel. For the
-//! small problems of the SQP (1) and (2) cost a few dense factorisations, Clarabel a few hundred
-//! thousand instructions (its set-up, timers and some ten interior-point iterations), so
-//! Clarabel is the fallback (the elastic form, whose `P` is singular in the elastic variables;
-//! infeasible or ill-conditioned QPs). One `DefaultSolver` per form is created at the
-//! first solve and updated in place afterwards (`presolve_enable = false`, equilibration off: its
-//! scaling would be frozen at the first data), dense blocks in CSC with structural zeros kept.
+//! checks, and far from an SQP solution (2) leaves solutions with weakly active rows to
+//! Clarabel. For the small problems of the SQP (1) and (2) cost a few dense factorisations,
+//! Clarabel a few hundred thousand instructions (its set-up, timers and some ten interior-point
+//! iterations), so Clarabel is the fallback (the elastic form, whose `P` is singular in the
+//! elastic variables; infeasible or ill-conditioned QPs). One `DefaultSolver` per form is created
+//! at the first solve and updated in place afterwards (`presolve_enable = false`, equilibration
+//! off: its scaling would be frozen at the first data), dense blocks in CSC with structural zeros
+//! kept.
 //! Instead, every solve scales each row of `A` to unit infinity norm and the objective by
 //! `1 / max(1, ||q||_inf, max|B|)`; multipliers are mapped back. A solve that does not end
 //! `Solved` is checked against its own residuals (a reduced-accuracy result, `AlmostSolved`,
@@ -122,7 +123,7 @@ enum Entry {
 const NONE: usize = usize::MAX;
 /// Steps below this, relative to `max(1, ||x||_inf)`, let polishing resolve ambiguous rows.
 const SMALL_STEP: f64 = 1e-3;
-/// Scaled multiplier or slack below which a row of an active-set solution is degenerate.
+/// Scaled multiplier below which an active row of an active-set solution is weakly active.
 const DEGENERATE: f64 = 1e-6;
 
 /// The scaled QP data of a layout in the polisher's form.
@@ -710,9 +711,10 @@ impl QpSubproblem {
     }
 
     /// The plain QP by the dual active-set method (`dual_active_set.rs`), verified by the
-    /// polisher. Far from an SQP solution (a step above `SMALL_STEP`) a degenerate solution (an
-    /// active row with a multiplier, or an inactive row with a slack, below `DEGENERATE`) is left
-    /// to Clarabel, whose interior-point step keeps off such rows (see `polish.rs`).
+    /// polisher. Far from an SQP solution (a step above `SMALL_STEP`) a degenerate solution with
+    /// a weakly active row (active, multiplier below `DEGENERATE`) is left to Clarabel, whose
+    /// interior-point step keeps a little off such a row (see `polish.rs`: HS33 needs it). Rows
+    /// that are inactive at zero slack do not need this (HS116 has them at most iterations).
     fn solve_dual_active_set(&mut self, input: &QpInput<'_>) -> bool {
         let qp = csc(&self.layout, &self.p_nz, &self.a_nz, &self.q, &self.b);
         if !self.dual.solve(&qp, &mut self.working_set)
@@ -729,14 +731,8 @@ impl QpSubproblem {
         let l = &self.layout;
         let step_norm = self.v[..l.n].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         if step_norm > SMALL_STEP * input.x.amax().max(1.0) {
-            let degenerate = (l.num_zero_rows..l.num_rows).any(|row| {
-                let active = self.s[row] == 0.0;
-                if active {
-                    self.z[row] <= DEGENERATE
-                } else {
-                    self.s[row] <= DEGENERATE * (1.0 + self.b[row].abs())
-                }
-            });
+            let degenerate = (l.num_zero_rows..l.num_rows)
+                .any(|row| self.s[row] == 0.0 && self.z[row] <= DEGENERATE);
             if degenerate {
                 self.polisher.forget();
                 return false;
