@@ -458,6 +458,15 @@ mod tests {
     }
 
     #[test]
+    fn a_sweep_can_be_shared_across_threads() {
+        // the Python bindings release the GIL around its calls
+        fn send_sync<T: Send + Sync>() {}
+        send_sync::<Sweep>();
+        send_sync::<VarianceGrid>();
+        assert!(Sweep::new(0).unwrap().threads() >= 1);
+    }
+
+    #[test]
     fn bad_input_is_a_typed_error_naming_the_item() {
         let sweep = Sweep::new(2).unwrap();
         let settings = DampingSettings::default();
