@@ -6,6 +6,11 @@
 //! of two threads at the same time: `ceiling = t_serial / t_parallel`), and the sweep on one and
 //! on two threads (`speed-up = t_1 / t_2`). The medians over the rounds are reported; the
 //! efficiency is speed-up / ceiling.
+//!
+//! A second table counts CPU time instead of wall time (the sum over the process's threads of
+//! the time on a CPU, from `/proc/self/task/*/schedstat`), which other work on the machine does
+//! not inflate: `CPU(2 threads) / CPU(1 thread)` is the extra work that parallelism costs, and
+//! `2 CPU(1) / CPU(2)` the speed-up two otherwise idle cores would give.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -22,6 +27,29 @@ fn kernel() -> f64 {
         x = (x * 1.000_000_1 + 1e-9 * (i & 7) as f64).sqrt() + 0.5;
     }
     x
+}
+
+/// CPU time of all the process's threads so far [s] (NaN where `/proc` is not available).
+fn cpu_seconds() -> f64 {
+    let Ok(tasks) = std::fs::read_dir("/proc/self/task") else { return f64::NAN };
+    let mut total = 0u64;
+    for task in tasks.flatten() {
+        let Ok(text) = std::fs::read_to_string(task.path().join("schedstat")) else { continue };
+        total += text.split_whitespace().next().and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
+    }
+    total as f64 * 1e-9
+}
+
+/// Wall-clock and CPU seconds.
+type WallCpu = (f64, f64);
+
+/// Wall and CPU time of `repeat` calls of `f`.
+fn wall_and_cpu(repeat: usize, mut f: impl FnMut()) -> WallCpu {
+    let (t, c) = (Instant::now(), cpu_seconds());
+    for _ in 0..repeat {
+        f();
+    }
+    (t.elapsed().as_secs_f64(), cpu_seconds() - c)
 }
 
 fn seconds(f: impl FnOnce()) -> f64 {
@@ -82,6 +110,27 @@ pub fn report(rounds: usize) -> String {
         |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x / y).collect() };
     let (rs, rg) = (ratio(&s1, &s2), ratio(&g1, &g2));
     let ceiling = median(&c);
+    // CPU time: 15 calls of each (about 0.5 s per measurement)
+    let cpu_rows: Vec<(&str, WallCpu, WallCpu)> = vec![
+        (
+            "schedules, 16 points x 12 cells",
+            wall_and_cpu(15, || {
+                schedules(&one);
+            }),
+            wall_and_cpu(15, || {
+                schedules(&two);
+            }),
+        ),
+        (
+            "variance grid, 4 x 3 x 41 x 41 x 4 bands",
+            wall_and_cpu(15, || {
+                grid(&one);
+            }),
+            wall_and_cpu(15, || {
+                grid(&two);
+            }),
+        ),
+    ];
     let mut out = String::new();
     out.push_str(&format!(
         "### Sweep thread scaling ({rounds} interleaved rounds)\n\n| batch | 1 thread | 2 \
@@ -105,5 +154,21 @@ pub fn report(rounds: usize) -> String {
         "\nCeiling per round: {}.\n\n",
         c.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(", ")
     ));
+    out.push_str(
+        "| batch (15 calls) | CPU time, 1 thread | CPU time, 2 threads | extra work of 2 \
+         threads | speed-up on two idle cores (2 CPU1 / CPU2) | wall-clock speed-up now |\n\
+         |---|---|---|---|---|---|\n",
+    );
+    for (name, (w1, c1), (w2, c2)) in cpu_rows {
+        out.push_str(&format!(
+            "| {name} | {:.3} s | {:.3} s | {:+.1}% | {:.2}x | {:.2}x |\n",
+            c1,
+            c2,
+            100.0 * (c2 / c1 - 1.0),
+            2.0 * c1 / c2,
+            w1 / w2
+        ));
+    }
+    out.push('\n');
     out
 }
