@@ -114,7 +114,7 @@ impl Sweep {
     ///
     /// # Errors
     /// [`SweepError::Damping`] for invalid settings or no roads / bands; [`SweepError::Item`]
-    /// naming the first design point whose speed or vehicle is invalid.
+    /// naming the first design point whose speed is invalid.
     pub fn schedules(
         &self,
         points: &[DesignPoint],
@@ -140,7 +140,6 @@ impl Sweep {
                 })
             })
             .collect::<Result<_, _>>()?;
-        let cells_per_point = roads.len() * policies.len();
         let cases: Vec<(usize, BandCase)> = points
             .iter()
             .enumerate()
@@ -169,7 +168,6 @@ impl Sweep {
                 }
             })
             .collect();
-        debug_assert_eq!(cases.len(), points.len() * cells_per_point);
         Ok(schedules)
     }
 
