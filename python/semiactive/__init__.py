@@ -1,0 +1,87 @@
+"""semiactive: road-adaptive semi-active suspension control after Turnip & Hong.
+
+The quarter car with a modified skyhook damper ``u = c1 (zs' - zu') + c2 zs'`` driven by a
+first-order random road, in closed form:
+
+>>> import semiactive as sa
+>>> car = sa.QuarterCar()                  # paper Table 1
+>>> road = sa.Road.asphalt()               # paper Table 2
+>>> v = sa.variance(car, road, 20.0, 1000.0, 4000.0, output="sprung_accel", band=(4.0, 8.0))
+
+Units are SI throughout; frequencies are in Hz at every function; variances, not RMS, unless a
+name says ``rms``. Damping coefficients are in Ns/m. ``speed``, ``c1`` and ``c2`` may be numpy
+arrays, broadcast together and evaluated in one call with the GIL released.
+
+Bad input raises a subclass of :class:`SemiactiveError` (a ``ValueError``) whose message names
+the bad field.
+"""
+
+from semiactive._native import (
+    GRAVITY,
+    OUTPUTS,
+    PAPER_BANDS,
+    BandError,
+    BoundsError,
+    DampingError,
+    FrequencyError,
+    NumericalRangeError,
+    ParameterError,
+    QuarterCar,
+    Road,
+    SemiactiveError,
+    SettingsError,
+    ShapeError,
+    SolverError,
+    UnknownNameError,
+    __version__,
+    frequency_response,
+    output_unit,
+    variance,
+    variance_grad,
+    variances,
+)
+from semiactive.damping import (
+    DampingResult,
+    Schedule,
+    baselines,
+    optimize_band,
+    pareto_front,
+    schedule,
+)
+from semiactive.optimize import OptimizeResult, minimize
+from semiactive.simulation import SimulationResult, simulate
+
+__all__ = [
+    "GRAVITY",
+    "OUTPUTS",
+    "PAPER_BANDS",
+    "BandError",
+    "BoundsError",
+    "DampingError",
+    "DampingResult",
+    "FrequencyError",
+    "NumericalRangeError",
+    "ParameterError",
+    "QuarterCar",
+    "Road",
+    "OptimizeResult",
+    "Schedule",
+    "SemiactiveError",
+    "SettingsError",
+    "SimulationResult",
+    "ShapeError",
+    "SolverError",
+    "UnknownNameError",
+    "__version__",
+    "baselines",
+    "frequency_response",
+    "minimize",
+    "optimize_band",
+    "output_unit",
+    "pareto_front",
+    "schedule",
+    "simulate",
+    "variance",
+    "variance_grad",
+    "variances",
+]

@@ -1,0 +1,349 @@
+"""Typed interface of the native module ``semiactive._native`` (checked by mypy.stubtest)."""
+
+from typing import Any, Callable, List, Mapping, Optional, Tuple, Union, final, overload
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+_Band = Optional[Tuple[float, Optional[float]]]
+_FloatOrArray = Union[float, NDArray[np.float64]]
+
+__all__ = [
+    "BandError",
+    "BoundsError",
+    "DampingError",
+    "DampingResult",
+    "FrequencyError",
+    "GRAVITY",
+    "NumericalRangeError",
+    "OUTPUTS",
+    "PAPER_BANDS",
+    "ParameterError",
+    "QuarterCar",
+    "Road",
+    "Schedule",
+    "SemiactiveError",
+    "SettingsError",
+    "ShapeError",
+    "SolverError",
+    "UnknownNameError",
+    "__version__",
+    "baselines",
+    "check_band",
+    "damping_defaults",
+    "frequency_response",
+    "optimize_band",
+    "optimize_schedule",
+    "output_unit",
+    "paper_policy",
+    "pareto_front",
+    "simulate_run",
+    "sqp_minimize",
+    "variance",
+    "variance_grad",
+    "variances",
+]
+
+OUTPUTS: Tuple[str, ...]
+PAPER_BANDS: Tuple[Tuple[float, Optional[float]], ...]
+GRAVITY: float
+__version__: str
+
+class SemiactiveError(ValueError): ...
+class ParameterError(SemiactiveError): ...
+class DampingError(SemiactiveError): ...
+class BandError(SemiactiveError): ...
+class FrequencyError(SemiactiveError): ...
+class UnknownNameError(SemiactiveError): ...
+class ShapeError(SemiactiveError): ...
+class NumericalRangeError(SemiactiveError): ...
+class BoundsError(SemiactiveError): ...
+class SettingsError(SemiactiveError): ...
+class SolverError(RuntimeError): ...
+
+@final
+class QuarterCar:
+    def __new__(
+        cls,
+        ms: float = 412.5,
+        mu: float = 51.0,
+        k: float = 43300.0,
+        kt: float = 210000.0,
+        rattle_space: float = 0.091,
+    ) -> QuarterCar: ...
+    @staticmethod
+    def paper() -> QuarterCar: ...
+    @classmethod
+    def from_dict(cls, fields: Mapping[str, float]) -> QuarterCar: ...
+    def replace(
+        self,
+        *,
+        ms: Optional[float] = None,
+        mu: Optional[float] = None,
+        k: Optional[float] = None,
+        kt: Optional[float] = None,
+        rattle_space: Optional[float] = None,
+    ) -> QuarterCar: ...
+    @property
+    def ms(self) -> float: ...
+    @property
+    def mu(self) -> float: ...
+    @property
+    def k(self) -> float: ...
+    @property
+    def kt(self) -> float: ...
+    @property
+    def rattle_space(self) -> float: ...
+    @property
+    def static_tyre_deflection(self) -> float: ...
+    @property
+    def static_load(self) -> float: ...
+    @property
+    def body_frequency_hz(self) -> float: ...
+    @property
+    def wheel_hop_frequency_hz(self) -> float: ...
+    def to_dict(self) -> dict[str, float]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+    def __reduce__(self) -> Tuple[type, Tuple[float, float, float, float, float]]: ...
+
+@final
+class Road:
+    def __new__(cls, a: float, sigma: float) -> Road: ...
+    @staticmethod
+    def asphalt() -> Road: ...
+    @staticmethod
+    def concrete() -> Road: ...
+    @staticmethod
+    def rough() -> Road: ...
+    @staticmethod
+    def iso8608(road_class: str, cutoff: Optional[float] = None) -> Road: ...
+    @staticmethod
+    def preset(name: str) -> Road: ...
+    @staticmethod
+    def paper_roads() -> list[Tuple[str, Road]]: ...
+    @property
+    def a(self) -> float: ...
+    @property
+    def sigma(self) -> float: ...
+    @property
+    def iso_gd_n0(self) -> float: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+    def __reduce__(self) -> Tuple[type, Tuple[float, float]]: ...
+
+@overload
+def variance(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    c1: float,
+    c2: float,
+    output: str = "sprung_accel",
+    band: _Band = None,
+) -> float: ...
+@overload
+def variance(
+    car: QuarterCar,
+    road: Road,
+    speed: ArrayLike,
+    c1: ArrayLike,
+    c2: ArrayLike,
+    output: str = "sprung_accel",
+    band: _Band = None,
+) -> _FloatOrArray: ...
+@overload
+def variances(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    c1: float,
+    c2: float,
+    band: _Band = None,
+) -> dict[str, float]: ...
+@overload
+def variances(
+    car: QuarterCar,
+    road: Road,
+    speed: ArrayLike,
+    c1: ArrayLike,
+    c2: ArrayLike,
+    band: _Band = None,
+) -> dict[str, _FloatOrArray]: ...
+@overload
+def variance_grad(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    c1: float,
+    c2: float,
+    output: str = "sprung_accel",
+    band: _Band = None,
+) -> Tuple[float, float, float]: ...
+@overload
+def variance_grad(
+    car: QuarterCar,
+    road: Road,
+    speed: ArrayLike,
+    c1: ArrayLike,
+    c2: ArrayLike,
+    output: str = "sprung_accel",
+    band: _Band = None,
+) -> Tuple[_FloatOrArray, _FloatOrArray, _FloatOrArray]: ...
+def frequency_response(
+    car: QuarterCar, c1: float, c2: float, output: str, freqs_hz: ArrayLike
+) -> NDArray[np.complex128]: ...
+def output_unit(output: str) -> str: ...
+def check_band(band: _Band = None) -> Tuple[float, Optional[float]]: ...
+def sqp_minimize(
+    fun: Callable[[NDArray[np.float64]], Any],
+    x0: ArrayLike,
+    jac: Any,
+    lower: List[float],
+    upper: List[float],
+    ineq: List[Tuple[Callable[[NDArray[np.float64]], Any], Optional[Callable[[NDArray[np.float64]], Any]]]],
+    eq: List[Tuple[Callable[[NDArray[np.float64]], Any], Optional[Callable[[NDArray[np.float64]], Any]]]],
+    tol: float,
+    maxiter: int,
+) -> dict[str, Any]: ...
+
+@final
+class DampingResult:
+    @property
+    def c1(self) -> float: ...
+    @property
+    def c2(self) -> float: ...
+    @property
+    def objective(self) -> float: ...
+    @property
+    def objective_rms(self) -> float: ...
+    @property
+    def objective_output(self) -> str: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def message(self) -> str: ...
+    @property
+    def feasible(self) -> bool: ...
+    @property
+    def constraints(self) -> dict[str, dict[str, Any]]: ...
+    @property
+    def violated(self) -> list[str]: ...
+    @property
+    def band(self) -> Tuple[float, Optional[float]]: ...
+    @property
+    def road(self) -> Road: ...
+    @property
+    def speed(self) -> float: ...
+    @property
+    def on_bounds(self) -> Tuple[str, str]: ...
+    @property
+    def nit(self) -> int: ...
+    @property
+    def nfev(self) -> int: ...
+    @property
+    def starts(self) -> int: ...
+    def __eq__(self, value: object, /) -> bool: ...
+
+@final
+class Schedule:
+    @property
+    def cells(self) -> list[list[DampingResult]]: ...
+    @property
+    def roads(self) -> list[Tuple[str, Road]]: ...
+    @property
+    def bands(self) -> list[Tuple[float, Optional[float]]]: ...
+    @property
+    def objectives(self) -> list[str]: ...
+    @property
+    def car(self) -> QuarterCar: ...
+    @property
+    def speed(self) -> float: ...
+    @property
+    def settings(self) -> dict[str, Any]: ...
+    @property
+    def c1(self) -> NDArray[np.float64]: ...
+    @property
+    def c2(self) -> NDArray[np.float64]: ...
+    def lookup(self, road: Union[str, int], band_index: int) -> Tuple[float, float]: ...
+    def infeasible_cells(self) -> list[Tuple[str, int]]: ...
+    def to_json(self) -> str: ...
+    @staticmethod
+    def from_json(text: str) -> Schedule: ...
+    def to_rust(self, const_name: str = "SCHEDULE") -> str: ...
+    def to_c(self, prefix: str = "semiactive") -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[str]]: ...
+
+def optimize_band(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    band: _Band,
+    objective: Optional[str] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    constraints: Optional[List[str]] = None,
+    seed_grid: int = 7,
+    starts: int = 3,
+) -> DampingResult: ...
+def optimize_schedule(
+    car: QuarterCar,
+    roads: List[Tuple[str, Road]],
+    speed: float,
+    bands: Optional[List[Tuple[float, Optional[float]]]] = None,
+    objective: Optional[str] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    constraints: Optional[List[str]] = None,
+    seed_grid: int = 7,
+    starts: int = 3,
+    progress: Optional[Callable[[int, int], Any]] = None,
+) -> Schedule: ...
+def baselines(
+    car: QuarterCar,
+    road: Road,
+    speed: float = 20.0,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    seed_grid: int = 7,
+    starts: int = 3,
+) -> dict[str, Any]: ...
+def damping_defaults() -> dict[str, Any]: ...
+def paper_policy(band: _Band = None) -> Tuple[str, list[str]]: ...
+def simulate_run(
+    car: QuarterCar,
+    segments: List[Tuple[Road, float, float, Optional[float], Optional[float]]],
+    law: str,
+    schedule: Optional[Schedule],
+    c1: float,
+    c2: float,
+    dt: float,
+    sample_rate_hz: float,
+    record_every: int,
+    warm_up: float,
+    batch_duration: float,
+    seed: int,
+    noise_std: float,
+    rms_prediction: str,
+) -> dict[str, Any]: ...
+def pareto_front(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    band: _Band,
+    points: int = 11,
+    constraints: Optional[List[str]] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    seed_grid: int = 7,
+    starts: int = 3,
+) -> dict[str, Any]: ...
