@@ -50,6 +50,7 @@ from semiactive.damping import (
 )
 from semiactive.optimize import OptimizeResult, minimize
 from semiactive.simulation import SimulationResult, simulate
+from semiactive.sweep import SweepResult, sweep, sweep_bands, variance_grid
 
 __all__ = [
     "GRAVITY",
@@ -69,6 +70,7 @@ __all__ = [
     "SemiactiveError",
     "SettingsError",
     "SimulationResult",
+    "SweepResult",
     "ShapeError",
     "SolverError",
     "UnknownNameError",
@@ -81,7 +83,10 @@ __all__ = [
     "pareto_front",
     "schedule",
     "simulate",
+    "sweep",
+    "sweep_bands",
     "variance",
     "variance_grad",
+    "variance_grid",
     "variances",
 ]

@@ -39,8 +39,11 @@ __all__ = [
     "pareto_front",
     "simulate_run",
     "sqp_minimize",
+    "sweep_bands",
+    "sweep_schedules",
     "variance",
     "variance_grad",
+    "variance_grid",
     "variances",
 ]
 
@@ -355,3 +358,50 @@ def pareto_front(
     *,
     c_off: float = 0.0,
 ) -> dict[str, Any]: ...
+
+_Cars = Union[QuarterCar, List[QuarterCar], ArrayLike]
+
+def sweep_schedules(
+    cars: _Cars,
+    speeds: ArrayLike,
+    roads: List[Tuple[str, Road]],
+    bands: Optional[List[Tuple[float, Optional[float]]]] = None,
+    objective: Optional[str] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    constraints: Optional[List[str]] = None,
+    seed_grid: int = 7,
+    starts: int = 3,
+    *,
+    c_off: float = 0.0,
+    threads: int = 0,
+) -> List[Schedule]: ...
+def sweep_bands(
+    cars: _Cars,
+    speeds: ArrayLike,
+    roads: List[Road],
+    bands: List[Tuple[float, Optional[float]]],
+    objective: Optional[str] = None,
+    fd_max: float = 2000.0,
+    fd_min: float = 100.0,
+    c_max: float = 4000.0,
+    constraint_rms: str = "full",
+    constraints: Optional[List[str]] = None,
+    seed_grid: int = 7,
+    starts: int = 3,
+    *,
+    c_off: float = 0.0,
+    threads: int = 0,
+) -> dict[str, Any]: ...
+def variance_grid(
+    cars: _Cars,
+    speeds: ArrayLike,
+    roads: List[Road],
+    c1: ArrayLike,
+    c2: ArrayLike,
+    bands: Optional[List[Tuple[float, Optional[float]]]] = None,
+    *,
+    threads: int = 0,
+) -> NDArray[np.float64]: ...

@@ -19,7 +19,7 @@ use crate::vehicle::PyQuarterCar;
 
 /// The settings of a damping optimisation from the keyword arguments, validated.
 #[allow(clippy::too_many_arguments)] // one per setting
-fn settings(
+pub(crate) fn settings(
     speed: f64,
     fd_max: f64,
     fd_min: f64,
@@ -54,7 +54,7 @@ fn settings(
 }
 
 /// The policy of one band: the paper's objective and constraints for it unless overridden.
-fn policy(
+pub(crate) fn policy(
     band: Band,
     objective: Option<&str>,
     constraints: Option<&[String]>,
@@ -73,7 +73,7 @@ fn policy(
     Ok(p)
 }
 
-fn status_name(s: BandStatus) -> &'static str {
+pub(crate) fn status_name(s: BandStatus) -> &'static str {
     match s {
         BandStatus::Unsolved => "unsolved",
         BandStatus::Optimal => "optimal",
@@ -103,7 +103,8 @@ fn side_name(s: BoundSide) -> &'static str {
 #[pyclass(name = "DampingResult", module = "semiactive._native", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyDampingResult {
-    inner: BandOptimum,
+    /// The Rust result.
+    pub inner: BandOptimum,
 }
 
 #[pymethods]

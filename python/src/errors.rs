@@ -8,7 +8,7 @@ use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use semiactive::controller_design::DesignError;
-use semiactive_optimizer::damping::DampingError as RustDampingError;
+use semiactive_optimizer::damping::{DampingError as RustDampingError, SweepError};
 use semiactive_optimizer::sqp::{SettingsError as SqpSettingsError, SolveError};
 use semiactive_quartercar::ModelError;
 use semiactive_quartercar::simulation::SimulationError;
@@ -90,7 +90,11 @@ create_exception!(
 ///
 /// This is the only place where quarter-car errors become Python exceptions.
 pub fn model_error_with(err: &ModelError, context: &str) -> PyErr {
-    let msg = format!("{err}{context}");
+    model_error_message(err, format!("{err}{context}"))
+}
+
+/// The exception class of a [`ModelError`], with the message `msg`.
+fn model_error_message(err: &ModelError, msg: String) -> PyErr {
     match err {
         ModelError::NonPositiveParameter { .. } => ParameterError::new_err(msg),
         ModelError::InvalidDamping { .. } | ModelError::Undamped => DampingError::new_err(msg),
@@ -133,14 +137,32 @@ pub fn sqp_settings_error(err: SqpSettingsError) -> PyErr {
 
 /// The Python exception for a damping-optimisation error.
 pub fn damping_error(err: RustDampingError) -> PyErr {
+    let msg = err.to_string();
+    damping_error_with(&err, msg)
+}
+
+/// The exception class of a damping-optimisation error, with the message `msg`.
+fn damping_error_with(err: &RustDampingError, msg: String) -> PyErr {
     match err {
-        RustDampingError::Model(m) => model_error(m),
+        RustDampingError::Model(m) => model_error_message(m, msg),
         RustDampingError::InvalidSetting { .. } | RustDampingError::Sqp(_) => {
-            SettingsError::new_err(err.to_string())
+            SettingsError::new_err(msg)
         }
-        RustDampingError::UnknownName { .. } => UnknownNameError::new_err(err.to_string()),
-        RustDampingError::Shape(_) => ShapeError::new_err(err.to_string()),
-        RustDampingError::Solver(_) => SolverError::new_err(err.to_string()),
+        RustDampingError::UnknownName { .. } => UnknownNameError::new_err(msg),
+        RustDampingError::Shape(_) => ShapeError::new_err(msg),
+        RustDampingError::Solver(_) => SolverError::new_err(msg),
+    }
+}
+
+/// The Python exception for a sweep error: the class of the underlying damping or model error,
+/// the message naming the bad item ("sweep design point 3: speed ..."); a thread pool the
+/// operating system refused is a RuntimeError.
+pub fn sweep_error(err: SweepError) -> PyErr {
+    let msg = err.to_string();
+    match &err {
+        SweepError::Item { source, .. } => damping_error_with(source, msg),
+        SweepError::Damping(source) => damping_error_with(source, msg),
+        SweepError::ThreadPool(_) => PyRuntimeError::new_err(msg),
     }
 }
 

@@ -13,6 +13,7 @@ mod noise;
 mod repr;
 mod road;
 mod simulation;
+mod sweep;
 mod variance;
 mod vehicle;
 
@@ -42,6 +43,8 @@ mod _native {
     use crate::road::PyRoad;
     #[pymodule_export]
     use crate::simulation::simulate_run;
+    #[pymodule_export]
+    use crate::sweep::{sweep_bands, sweep_schedules, variance_grid};
     #[pymodule_export]
     use crate::variance::{variance, variance_grad, variances};
     #[pymodule_export]
