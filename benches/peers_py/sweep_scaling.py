@@ -93,12 +93,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     for name, fn in cands.items():
         if not name.startswith("ceiling"):
             assert fn().schedules == one.schedules, name  # type: ignore[attr-defined]
-    cpu: Dict[str, float] = {}
+    t = compare(cands, rounds=args.rounds, target=0.2)
+    cpu: Dict[str, float] = {}  # CPU seconds of the process per wall second, over 5 runs
     for name in ("rayon, 1 thread", "rayon, 2 threads"):
         c0, w0 = time.process_time(), time.perf_counter()
-        cands[name]()
+        for _ in range(5):
+            cands[name]()
         cpu[name] = (time.process_time() - c0) / (time.perf_counter() - w0)
-    t = compare(cands, rounds=args.rounds, target=0.2)
     print(f"load average at end: {os.getloadavg()}\n")
     cells = args.cars * 12
     base = t["rayon, 1 thread"].median
@@ -115,7 +116,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     print(f"\nrayon 2 threads vs 1: {speedup:.2f}x; the machine's two-thread ceiling in the same rounds: "
           f"{ceiling:.2f}x (kernel {fmt_time(t['ceiling, 1 thread'].median)} on 1 thread, "
           f"{fmt_time(t['ceiling, 2 threads'].median)} on 2); {speedup / ceiling:.0%} of the ceiling.")
-    print(f"CPU time / wall time of one run: 1 thread {cpu['rayon, 1 thread']:.2f}, 2 threads {cpu['rayon, 2 threads']:.2f}.")
+    print(f"CPU time / wall time over 5 runs: 1 thread {cpu['rayon, 1 thread']:.2f}, 2 threads {cpu['rayon, 2 threads']:.2f}.")
     pool.shutdown()
     if client is not None:
         client.close()
