@@ -111,7 +111,8 @@ pub struct Row {
 
 /// Runs the comparison.
 pub fn run(plan: Plan) -> Vec<Row> {
-    let settings = DampingSettings::default();
+    let mut settings = DampingSettings::default();
+    settings.sqp = crate::solvers::ours_settings(settings.sqp);
     let car = QuarterCar::paper();
     let mut optimizer = BandOptimizer::new(settings.clone()).expect("default settings");
     let mut solvers: Vec<Solver> =

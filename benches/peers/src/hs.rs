@@ -61,7 +61,7 @@ fn judge(p: &HsProblem, outcome: Outcome, seconds: f64) -> Run {
 
 /// Runs the comparison.
 pub fn run(plan: Plan) -> Vec<Row> {
-    let settings = SqpSettings::default();
+    let settings = crate::solvers::ours_settings(SqpSettings::default());
     let mut solvers: Vec<Solver> = Which::ALL.iter().map(|&w| Solver::new(w, &settings)).collect();
     semiactive_hs_suite::all()
         .iter()

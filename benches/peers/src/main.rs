@@ -69,6 +69,14 @@ fn main() {
         plan.budget.as_millis(),
         if quick { " (--quick: smoke run, figures not for quoting)" } else { "" },
     );
+    println!(
+        "Our QP path: {}.\n",
+        if args.iter().any(|a| a == "--dual-active-set") {
+            "remembered active set, then the dual active-set method, then Clarabel (--dual-active-set)"
+        } else {
+            "remembered active set, then Clarabel (the default settings)"
+        }
+    );
     if wanted("hs") {
         let rows = hs::run(plan);
         println!("{}", hs::report(&rows));

@@ -98,6 +98,14 @@ pub fn slsqp_tolerances() -> slsqp::StopTols {
     slsqp::StopTols { ftol_rel: 1e-10, ..slsqp::StopTols::default() }
 }
 
+/// Our solver's settings for the comparison: the defaults, with the dual active-set QP method
+/// switched on when the argument `--dual-active-set` is given (the default sends the QPs the
+/// warm start cannot solve to Clarabel).
+pub fn ours_settings(base: SqpSettings) -> SqpSettings {
+    let dual = std::env::args().any(|a| a == "--dual-active-set");
+    SqpSettings { qp_dual_active_set: dual, ..base }
+}
+
 impl Solver {
     /// A fresh instance.
     pub fn new(which: Which, ours: &SqpSettings) -> Self {

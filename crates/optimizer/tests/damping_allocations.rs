@@ -3,6 +3,9 @@
 //! update) allocates nothing once the solver's work space exists, and the whole band
 //! optimisation (seeding grid, three starts, report) allocates only its result and a few small
 //! vectors per call. One test per binary: dhat's profiler is process-wide.
+//!
+//! The QPs are solved by the dual active-set method here (`qp_dual_active_set`), so that no
+//! Clarabel solve (whose own allocations are the QP solver's, not the loop's) lands in the count.
 
 use std::ops::ControlFlow;
 
@@ -16,7 +19,8 @@ static ALLOC: dhat::Alloc = dhat::Alloc;
 #[test]
 fn band_solves_allocate_nothing_per_iteration() {
     let _profiler = dhat::Profiler::builder().testing().build();
-    let settings = DampingSettings::default();
+    let mut settings = DampingSettings::default();
+    settings.sqp.qp_dual_active_set = true;
     let car = QuarterCar::paper();
     let mut solver = SqpSolver::new(settings.sqp.clone()).unwrap();
     for (road, policy) in

@@ -20,11 +20,13 @@ fn iterations_without_clarabel_allocate_nothing() {
     let p = hs71();
     let a = HsAdapter::new(&p);
     let x0 = DVector::from_vec(p.x0.clone());
-    let mut solver = SqpSolver::new(SqpSettings::default()).unwrap();
+    // With the dual active-set method on, HS71 needs no Clarabel solve (its first QP is solved
+    // by it, the later ones on the remembered active set), so the SQP loop's own allocations are
+    // what is counted.
+    let settings = SqpSettings { qp_dual_active_set: true, ..SqpSettings::default() };
+    let mut solver = SqpSolver::new(settings).unwrap();
     let first = solver.solve(&a, &x0).unwrap();
     assert_eq!(first.status, SqpStatus::Converged);
-    // HS71 needs no Clarabel solve: its first QP is solved by the dual active-set method, the
-    // later ones on the remembered active set (which does not change afterwards).
     assert_eq!(first.qp_interior_point_solves, 0, "{first:?}");
 
     // dhat counts every thread's allocations (the test harness's too), so a sporadic foreign one

@@ -324,6 +324,8 @@ pub(crate) struct QpSettings {
     pub(crate) active_set_tol: f64,
     /// Try the remembered active set before Clarabel.
     pub(crate) warm_start: bool,
+    /// Then try the dual active-set method before Clarabel (plain QPs).
+    pub(crate) dual_active_set: bool,
 }
 
 /// One QP form for one problem shape: pattern, value buffers, the persistent Clarabel solver.
@@ -670,6 +672,7 @@ impl QpSubproblem {
             return QpOutcome::Solved;
         }
         if self.settings.warm_start
+            && self.settings.dual_active_set
             && self.layout.form == QpForm::Plain
             && self.solve_dual_active_set(input)
         {
@@ -888,6 +891,7 @@ mod tests {
         tolerance: 1e-10,
         active_set_tol: 1e-7,
         warm_start: false,
+        dual_active_set: false,
     };
 
     /// min (d0 - 1)^2 + (d1 - 2)^2 (as 1/2 d^T 2I d - 2 d0 - 4 d1) s.t. g = 1 - d0 - d1 >= 0,
@@ -1007,6 +1011,7 @@ mod fallback_tests {
                 tolerance: 1e-10,
                 active_set_tol: 1e-7,
                 warm_start: false,
+                dual_active_set: false,
             };
             let mut qp = QpSubproblem::new(QpForm::Plain, 1, 1, &lower, &upper, settings);
             let mut step = QpStep::zeros(2, 1, 1);

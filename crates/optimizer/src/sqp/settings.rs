@@ -74,10 +74,15 @@ pub struct SqpSettings {
     /// Gap and feasibility tolerance of the Clarabel QP solves. Default `1e-10`.
     pub qp_tol: f64,
     /// Solve each QP first on the active set of the previous QP of the same form (one dense
-    /// KKT solve), then (plain QPs) by a dense dual active-set method, each accepted only if it
-    /// satisfies the QP's optimality conditions, and call Clarabel only when both fail. `false`
-    /// sends every QP to Clarabel. Default `true`.
+    /// KKT solve, accepted only if it satisfies the QP's optimality conditions), and call
+    /// Clarabel when that fails. `false` sends every QP to Clarabel. Default `true`.
     pub qp_warm_start: bool,
+    /// With `qp_warm_start`, try a plain QP that the remembered active set does not solve by a
+    /// dense dual active-set method (Goldfarb-Idnani, `dual_active_set.rs`; accepted only if it
+    /// satisfies the QP's optimality conditions) before Clarabel. About 4x faster on small
+    /// problems (Clarabel then sees only elastic, degenerate or ill-conditioned QPs). Default
+    /// `false`: the QP subproblems are Clarabel's, as designed; set it for speed.
+    pub qp_dual_active_set: bool,
     /// Ask the problem for derivatives together with the values at every trial point (one
     /// `evaluate` call per point, for problems that compute both in one go); otherwise
     /// derivatives are asked for only at accepted points. Default `false`.
@@ -110,6 +115,7 @@ impl Default for SqpSettings {
             qp_max_iterations: 100,
             qp_tol: 1e-10,
             qp_warm_start: true,
+            qp_dual_active_set: false,
             derivatives_with_values: false,
         }
     }

@@ -226,6 +226,7 @@ fn qp_settings(settings: &SqpSettings) -> QpSettings {
         tolerance: settings.qp_tol,
         active_set_tol: settings.active_set_tol,
         warm_start: settings.qp_warm_start,
+        dual_active_set: settings.qp_dual_active_set,
     }
 }
 
