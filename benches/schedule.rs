@@ -33,6 +33,20 @@ fn benches(c: &mut Criterion) {
             .unwrap()
         })
     });
+    let mut fast = settings.clone();
+    fast.sqp.qp_dual_active_set = true;
+    g.bench_function("one band solve, dual active-set QPs (qp_dual_active_set)", |b| {
+        let mut opt = BandOptimizer::new(fast.clone()).unwrap();
+        b.iter(|| {
+            opt.optimize(black_box(&car), black_box(&Road::rough()), BandPolicy::PAPER[1]).unwrap()
+        })
+    });
+    g.bench_function("paper schedule, dual active-set QPs (qp_dual_active_set)", |b| {
+        b.iter(|| {
+            DampingSchedule::optimize(black_box(&car), black_box(&roads), &BandPolicy::PAPER, &fast)
+                .unwrap()
+        })
+    });
     g.finish();
 }
 
