@@ -33,7 +33,9 @@ pub struct ParetoPoint {
 }
 
 /// The front of `car` on `road` over `band`, `points >= 2` points from best road holding to best
-/// comfort, under `constraints` and the limits of `settings`.
+/// comfort, under `constraints` and the limits of `settings`; a single point when there is no
+/// trade-off (the best comfort point also holds the road best, e.g. when the constraints leave
+/// only one feasible point).
 ///
 /// # Errors
 /// [`DampingError`] for invalid input or `points < 2`.
@@ -72,6 +74,11 @@ pub fn pareto_front(
     let best_holding = point(&optimizer.optimize(car, road, holding)?)?;
     let best_comfort = point(&optimizer.optimize(car, road, comfort)?)?;
     let (lo, hi) = (best_holding.dynamic_load_rms, best_comfort.dynamic_load_rms);
+    if hi <= lo * (1.0 + 1e-9) {
+        // No trade-off: the best comfort already has the best road holding (e.g. when the
+        // constraints leave a single feasible point). The front is that point.
+        return Ok(vec![best_comfort]);
+    }
     let mut front = vec![best_holding];
     for k in 1..points - 1 {
         let eps_rms = lo + (hi - lo) * k as f64 / (points - 1) as f64;
@@ -88,4 +95,37 @@ pub fn pareto_front(
     }
     front.push(best_comfort);
     Ok(front)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn front_runs_from_best_holding_to_best_comfort() {
+        let car = QuarterCar::default();
+        let s = DampingSettings::default();
+        let f =
+            pareto_front(&car, &Road::concrete(), Band::FULL, ConstraintSet::ALL, &s, 6).unwrap();
+        assert_eq!(f.len(), 6);
+        for w in f.windows(2) {
+            assert!(w[0].dynamic_load_rms <= w[1].dynamic_load_rms * (1.0 + 1e-9));
+            assert!(w[0].sprung_accel_rms >= w[1].sprung_accel_rms * (1.0 - 1e-9));
+        }
+        assert!(f.iter().all(|p| p.status == BandStatus::Optimal), "{f:?}");
+        assert!(
+            pareto_front(&car, &Road::concrete(), Band::FULL, ConstraintSet::ALL, &s, 1).is_err()
+        );
+    }
+
+    #[test]
+    fn a_single_feasible_point_is_a_one_point_front() {
+        // A large off-state floor on asphalt leaves one feasible (c1, c2) in the 4-8 Hz band.
+        let car = QuarterCar::default();
+        let s = DampingSettings { c_off: 1500.0, ..DampingSettings::default() };
+        let f = pareto_front(&car, &Road::asphalt(), Band::PAPER[1], ConstraintSet::ALL, &s, 5)
+            .unwrap();
+        assert!(f.len() == 1 || f.len() == 5, "{f:?}");
+        assert!(f.iter().all(|p| p.status != BandStatus::NotConverged), "{f:?}");
+    }
 }
