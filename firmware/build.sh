@@ -34,6 +34,9 @@ MSG
     exit 0
 fi
 
+# The controller crate on its own for the target, as the issue states it, then the image that links it
+(cd "$root" && cargo build -p semiactive-controller --no-default-features --target "$target")
+echo "firmware: cargo build -p semiactive-controller --no-default-features --target $target OK"
 (cd "$here" && cargo build --release)
 elf="$here/target/$target/release/semiactive-firmware"
 

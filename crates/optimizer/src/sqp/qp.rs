@@ -557,23 +557,23 @@ impl QpSubproblem {
         if !updated {
             self.solver = self.new_solver(false);
         }
-        let Some(solver) = self.solver.as_mut() else {
+        let Some(mut solver) = self.solver.take() else {
             return SolverStatus::NumericalError;
         };
-        solver.solve();
-        self.solves += 1;
-        self.clarabel_solves += 1;
-        let sol = &solver.solution;
-        self.v.copy_from_slice(&sol.x);
-        self.s.copy_from_slice(&sol.s);
-        self.z.copy_from_slice(&sol.z);
-        sol.status
+        let status = self.solve_with(&mut solver);
+        self.solver = Some(solver);
+        status
     }
 
     fn run_fallback(&mut self) -> SolverStatus {
         let Some(mut solver) = self.new_solver(true) else {
             return SolverStatus::NumericalError;
         };
+        self.solve_with(&mut solver)
+    }
+
+    /// Runs `solver` and copies its primal `x`, slack `s` and dual `z` into this workspace.
+    fn solve_with(&mut self, solver: &mut DefaultSolver<f64>) -> SolverStatus {
         solver.solve();
         self.solves += 1;
         self.clarabel_solves += 1;
