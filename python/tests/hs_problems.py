@@ -1411,3 +1411,8 @@ def violation(p: Problem, x) -> float:
     v = max(v, float(np.max(np.maximum(0.0, p.lower - x))),
             float(np.max(np.maximum(0.0, x - p.upper))))
     return v
+
+# More problems, in their own modules (they import _add from here, so they come last).
+import hs_problems_hs_more_b  # noqa: E402,F401
+
+PROBLEMS.sort(key=lambda p: p.number)
