@@ -218,6 +218,22 @@ fn exceptions(number: u32) -> Option<(Evidence, &'static str)> {
              x1^2 + x2^2 = 1 (f = 40.1987), a strict local minimum; the published x* = (0.5, \
              0.866) mirrors it. scipy's SLSQP ends at the same point.",
         )),
+        97 | 98 => Some((
+            Evidence::LocalMinimum {
+                x: &[0.0, 0.0, 0.06332174338883448, 0.0, 0.0, 0.0134],
+                f: 4.071246356513222,
+            },
+            "HS97/HS98 (the same first two constraints; the last two are inactive at both points): \
+             the iterates from x0 = 0 end at the vertex x1 = x2 = x4 = x5 = 0, x6 = 0.0134 (upper \
+             bound), 204.2 x3 + 1495.5 x6 = 32.97 (first constraint active), f = 4.0712, a strict \
+             local minimum: six active constraints with independent gradients and positive \
+             multipliers (0.310 for the constraint, 2.32, 19.96, 26.8, 46.5 for the lower bounds of \
+             x1, x2, x4, x5, 458.9 for the upper bound of x6). The published f* = 3.1358091 is the \
+             vertex x1 = 0.26856, x5 = 0.028, x6 = 0.0134. With bfgs_initial_scaling = false our \
+             solver reaches f* in 6 iterations; scipy's SLSQP ends near f* (3.13581) but reports \
+             failure (HS97: 'Inequality constraints incompatible', violation 1.2e-6; HS98: \
+             'Positive directional derivative for linesearch').",
+        )),
         13 => Some((
             Evidence::NoKktPoint(|p, sol| {
                 // The iterates approach the cusp x* = (1, 0) with multipliers growing without
