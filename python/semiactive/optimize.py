@@ -96,7 +96,7 @@ def minimize(
             "jac": J (optional), "args": tuple (optional)}``; ``"ineq"`` means ``c(x) >= 0``.
             ``c`` returns a scalar or a 1-D array; ``J`` an array of shape ``(m, n)``.
         tol: absolute tolerance of stationarity, feasibility and complementarity (the relative
-            stationarity tolerance is ``100 tol``).
+            stationarity tolerance is ``10 tol``).
         maxiter: iteration limit.
 
     Returns:

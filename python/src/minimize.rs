@@ -317,7 +317,7 @@ type BlockSpec<'py> = (Bound<'py, PyAny>, Option<Bound<'py, PyAny>>);
 /// fun(x) -> f, or (f, g) when jac is True; jac: None (finite differences), True, or a callable
 /// jac(x) -> g; lower/upper: bounds (length n, +-inf for none); ineq/eq: lists of (fun, jac or
 /// None) with fun(x) >= 0 (ineq) or == 0 (eq), scalar or 1-D; tol: absolute stationarity,
-/// feasibility and complementarity tolerance (relative stationarity 100 tol); maxiter: iteration
+/// feasibility and complementarity tolerance (relative stationarity 10 tol); maxiter: iteration
 /// limit. An exception raised by a callback propagates unchanged.
 #[pyfunction]
 #[pyo3(signature = (fun, x0, jac, lower, upper, ineq, eq, tol, maxiter))]
@@ -360,7 +360,7 @@ pub fn sqp_minimize<'py>(
     let settings = SqpSettings {
         max_iterations: maxiter,
         stationarity_tol_abs: tol,
-        stationarity_tol_rel: 100.0 * tol,
+        stationarity_tol_rel: 10.0 * tol,
         feasibility_tol: tol,
         complementarity_tol_abs: tol,
         complementarity_tol_rel: tol,

@@ -87,8 +87,12 @@ fn every_problem_has_consistent_shapes_kinds_and_x0_feasibility() {
 
 #[test]
 fn all_required_problems_are_present_in_order_and_unique() {
+    // Every problem issue 3 names (and the first collection's others) is present; more may be.
     let numbers: Vec<u32> = all().iter().map(|p| p.number).collect();
-    assert_eq!(numbers, REQUIRED.to_vec());
+    for n in REQUIRED {
+        assert!(numbers.contains(&n), "HS{n} is missing from all()");
+    }
+    assert!(numbers.windows(2).all(|w| w[0] < w[1]), "all() is not strictly increasing: {numbers:?}");
     for p in all() {
         assert_eq!(p.name, format!("HS{}", p.number));
     }

@@ -23,7 +23,8 @@ pub struct SqpSettings {
     pub max_function_evaluations: usize,
     /// Absolute stationarity tolerance on `||grad_x L||_inf`. Default `1e-8`.
     pub stationarity_tol_abs: f64,
-    /// Relative stationarity tolerance (times `S_d`, see above). Default `1e-6`.
+    /// Relative stationarity tolerance (times `S_d`, see above). Default `1e-7` (at `1e-6` HS109
+    /// stops 1.5e-6 above its optimum: its `S_d` is a large cancelling constraint term).
     pub stationarity_tol_rel: f64,
     /// Absolute tolerance on the largest constraint violation. Default `1e-8`.
     pub feasibility_tol: f64,
@@ -95,7 +96,7 @@ impl Default for SqpSettings {
             max_iterations: 200,
             max_function_evaluations: 10_000,
             stationarity_tol_abs: 1e-8,
-            stationarity_tol_rel: 1e-6,
+            stationarity_tol_rel: 1e-7,
             feasibility_tol: 1e-8,
             complementarity_tol_abs: 1e-8,
             complementarity_tol_rel: 1e-8,
