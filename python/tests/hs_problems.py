@@ -1411,3 +1411,11 @@ def violation(p: Problem, x) -> float:
     v = max(v, float(np.max(np.maximum(0.0, p.lower - x))),
             float(np.max(np.maximum(0.0, x - p.upper))))
     return v
+
+
+# More problems (HS8, HS9, HS36, HS37, HS41, HS44, HS54, HS55, HS57, HS59, HS62, HS74, HS75, HS84)
+# live in their own module; PROBLEMS is kept in increasing order of number.
+import hs_problems_hs_more_a  # noqa: E402
+
+hs_problems_hs_more_a.register(_add)
+PROBLEMS.sort(key=lambda p: p.number)

@@ -10,6 +10,9 @@ const REQUIRED: [u32; 76] = [
     113, 116, 117, 118, 119,
 ];
 
+/// The problems added as unseen-problem tests of the solver (`problems/hs_more_a.rs`).
+const ADDED_HS_MORE_A: [u32; 14] = [8, 9, 36, 37, 41, 44, 54, 55, 57, 59, 62, 74, 75, 84];
+
 /// Checks the shape and bookkeeping of one problem.
 fn check_shape(p: &HsProblem) -> Vec<String> {
     let mut failures = Vec::new();
@@ -88,7 +91,10 @@ fn every_problem_has_consistent_shapes_kinds_and_x0_feasibility() {
 #[test]
 fn all_required_problems_are_present_in_order_and_unique() {
     let numbers: Vec<u32> = all().iter().map(|p| p.number).collect();
-    assert_eq!(numbers, REQUIRED.to_vec());
+    for required in REQUIRED.into_iter().chain(ADDED_HS_MORE_A) {
+        assert!(numbers.contains(&required), "HS{required} is missing");
+    }
+    assert!(numbers.windows(2).all(|w| w[0] < w[1]), "not strictly increasing: {numbers:?}");
     for p in all() {
         assert_eq!(p.name, format!("HS{}", p.number));
     }
@@ -100,7 +106,7 @@ fn by_number_finds_every_problem_and_nothing_else() {
         let q = by_number(p.number).expect("listed problem is found");
         assert_eq!((q.number, q.name, q.n), (p.number, p.name, p.n));
     }
-    for missing in [0, 8, 9, 37, 44, 120, 999, 1000, 1999, 3000] {
+    for missing in [0, 120, 999, 1000, 1999, 3000] {
         assert!(by_number(missing).is_none(), "HS{missing} is not transcribed");
     }
 }

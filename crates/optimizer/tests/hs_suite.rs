@@ -241,6 +241,29 @@ fn exceptions(number: u32) -> Option<(Evidence, &'static str)> {
              exist (see the suite's notes), so a KKT test cannot certify it. scipy's SLSQP also \
              fails (iteration limit, f = 0.9999933).",
         )),
+        55 => Some((
+            Evidence::LocalMinimum {
+                x: &[1.0, 5.0 / 3.0, 1.0 / 3.0, 0.0, 1.0 / 3.0, 5.0 / 3.0],
+                f: 20.0 / 3.0,
+            },
+            "the feasible set is the segment x(t) = (t, (t + 4)/3, (5 - 4t)/3, 1 - t, (2 - t)/3, \
+             (1 + 4t)/3), 0 <= t <= 1 (the six equalities have rank 5), on which f = (t + 16)/3 \
+             + exp(t - t^2); f'(1) = -2/3 < 0, so the end t = 1 (x1 = 1, x4 = 0 at their \
+             bounds, f = 20/3) is a strict local minimum besides the published t = 0 (f = 19/3). \
+             x0 = (1, 2, 0, 0, 0, 2) has x1 = 1, x4 = 0 already; the first QP step lands on t = 1. \
+             scipy's SLSQP ends at the same point.",
+        )),
+        59 => Some((
+            Evidence::LocalMinimum {
+                x: &[46.399576660012904, 52.219689784776165],
+                f: -6.754566019134586,
+            },
+            "an interior stationary point (no constraint or bound active: x1 x2 - 700 = 1723, \
+             x2 - x1^2/125 = 35, (x2 - 50)^2 - 5 (x1 - 55) = 47.9) with a positive definite \
+             Hessian (eigenvalues 0.0335, 0.1406), so a strict local minimum (f = -6.75457) \
+             besides the published one (f* = -7.80424 on x1 x2 = 700). x0 = (90, 10) violates \
+             x1 <= 75 and is projected onto it. scipy's SLSQP ends at the same point.",
+        )),
         _ => None,
     }
 }

@@ -14,6 +14,7 @@ mod hs060_073;
 mod hs076_093;
 mod hs100_110;
 mod hs113_119;
+mod hs_more_a;
 
 /// No bound.
 pub(crate) const INF: f64 = f64::INFINITY;
@@ -30,6 +31,8 @@ pub(crate) fn all() -> Vec<HsProblem> {
     v.extend(hs076_093::all());
     v.extend(hs100_110::all());
     v.extend(hs113_119::all());
+    v.extend(hs_more_a::all());
+    v.sort_by_key(|p| p.number);
     v
 }
 
