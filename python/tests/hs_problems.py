@@ -1412,6 +1412,13 @@ def violation(p: Problem, x) -> float:
             float(np.max(np.maximum(0.0, x - p.upper))))
     return v
 
+
+# More problems (HS8, HS9, HS36, HS37, HS41, HS44, HS54, HS55, HS57, HS59, HS62, HS74, HS75, HS84)
+# live in their own module; PROBLEMS is kept in increasing order of number.
+import hs_problems_hs_more_a  # noqa: E402
+
+hs_problems_hs_more_a.register(_add)
+
 # More problems, in their own modules (they import _add from here, so they come last).
 import hs_problems_hs_more_b  # noqa: E402,F401
 

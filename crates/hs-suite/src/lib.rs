@@ -34,8 +34,8 @@ pub use problem::{HsProblem, ProblemKind};
 
 /// All transcribed Hock-Schittkowski problems, in increasing order of number.
 ///
-/// HS1-HS7, HS10-HS35, HS38-HS40, HS42, HS43, HS45-HS53, HS56, HS60, HS61, HS63-HS66,
-/// HS71-HS73, HS76-HS81, HS83, HS93, HS100, HS104-HS106, HS108, HS110, HS113, HS116-HS119.
+/// HS1-HS57, HS59-HS66, HS71-HS81, HS83, HS84, HS86, HS93, HS95-HS114, HS116-HS119 (104
+/// problems).
 pub fn all() -> Vec<HsProblem> {
     problems::all()
 }

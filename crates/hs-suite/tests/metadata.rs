@@ -10,6 +10,12 @@ const REQUIRED: [u32; 76] = [
     113, 116, 117, 118, 119,
 ];
 
+/// Problems added after the first collection (HS8-HS84 and HS86-HS114 batches).
+const ADDED: [u32; 28] = [
+    8, 9, 36, 37, 41, 44, 54, 55, 57, 59, 62, 74, 75, 84, 86, 95, 96, 97, 98, 99, 101, 102, 103, 107,
+    109, 111, 112, 114,
+];
+
 /// Checks the shape and bookkeeping of one problem.
 fn check_shape(p: &HsProblem) -> Vec<String> {
     let mut failures = Vec::new();
@@ -89,10 +95,10 @@ fn every_problem_has_consistent_shapes_kinds_and_x0_feasibility() {
 fn all_required_problems_are_present_in_order_and_unique() {
     // Every problem issue 3 names (and the first collection's others) is present; more may be.
     let numbers: Vec<u32> = all().iter().map(|p| p.number).collect();
-    for n in REQUIRED {
-        assert!(numbers.contains(&n), "HS{n} is missing from all()");
+    for required in REQUIRED.into_iter().chain(ADDED) {
+        assert!(numbers.contains(&required), "HS{required} is missing");
     }
-    assert!(numbers.windows(2).all(|w| w[0] < w[1]), "all() is not strictly increasing: {numbers:?}");
+    assert!(numbers.windows(2).all(|w| w[0] < w[1]), "not strictly increasing: {numbers:?}");
     for p in all() {
         assert_eq!(p.name, format!("HS{}", p.number));
     }
@@ -104,7 +110,7 @@ fn by_number_finds_every_problem_and_nothing_else() {
         let q = by_number(p.number).expect("listed problem is found");
         assert_eq!((q.number, q.name, q.n), (p.number, p.name, p.n));
     }
-    for missing in [0, 8, 9, 37, 44, 120, 999, 1000, 1999, 3000] {
+    for missing in [0, 120, 999, 1000, 1999, 3000] {
         assert!(by_number(missing).is_none(), "HS{missing} is not transcribed");
     }
 }
