@@ -40,6 +40,13 @@ KNOWN = {
 }
 
 
+# Problems whose published f* our solver does not reach from the standard start, for reasons
+# recorded and re-checked in crates/optimizer/tests/hs_suite.rs: another strict local minimum
+# (HS16, HS20, HS55, HS59, HS97, HS98) or our known failure (HS54, the plateau of a badly scaled
+# objective). The other checks still apply to them; every other problem must reach f*.
+NOT_AT_F_STAR = {16, 20, 54, 55, 59, 97, 98}
+
+
 def params() -> List[Any]:
     out = []
     for p in hs.PROBLEMS:
@@ -59,6 +66,8 @@ def test_hock_schittkowski_same_or_better_than_slsqp(problem: hs.Problem, analyt
     assert r.fun == pytest.approx(problem.fun(r.x), rel=1e-12, abs=1e-300)
     if ref.success and hs.violation(problem, ref.x) <= FEASIBLE:
         assert r.fun <= ref.fun + tol_f, f"ours {r.fun} vs SLSQP {ref.fun}"
+    if problem.number not in NOT_AT_F_STAR:
+        assert abs(r.fun - problem.f_star) <= tol_f, f"ours {r.fun} vs published f* {problem.f_star}"
 
 
 def test_many_problems_are_compared() -> None:

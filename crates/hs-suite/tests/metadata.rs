@@ -12,8 +12,8 @@ const REQUIRED: [u32; 76] = [
 
 /// Problems added after the first collection (HS8-HS84 and HS86-HS114 batches).
 const ADDED: [u32; 28] = [
-    8, 9, 36, 37, 41, 44, 54, 55, 57, 59, 62, 74, 75, 84, 86, 95, 96, 97, 98, 99, 101, 102, 103, 107,
-    109, 111, 112, 114,
+    8, 9, 36, 37, 41, 44, 54, 55, 57, 59, 62, 74, 75, 84, 86, 95, 96, 97, 98, 99, 101, 102, 103,
+    107, 109, 111, 112, 114,
 ];
 
 /// Checks the shape and bookkeeping of one problem.

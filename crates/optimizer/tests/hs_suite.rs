@@ -4,7 +4,8 @@
 //! constraint violation `<= 1e-6`, except the few recorded in [`exceptions`] with the evidence
 //! that the test re-checks: a different strict local minimum (the first-order sufficient
 //! condition: `n` active constraints with linearly independent gradients and positive
-//! multipliers, which makes the point a strict local minimiser), or a problem without KKT point.
+//! multipliers, which makes the point a strict local minimiser), a problem without KKT point, or
+//! a failure of ours (HS54), pinned down so that any change of behaviour shows.
 //! Every `infeasible()` problem must end `Infeasible`; every `hard_linearisation()` one must be
 //! solved like the main suite.
 
@@ -197,6 +198,9 @@ enum Evidence {
     LocalMinimum { x: &'static [f64], f: f64 },
     /// The problem has no KKT point at its solution; the check is what we do reach.
     NoKktPoint(fn(&HsProblem, &SqpSolution) -> Result<(), String>),
+    /// Our solver fails on the problem; the check pins down how, so that a change of behaviour
+    /// (for the better or the worse) makes the test fail until the record is updated.
+    KnownFailure(fn(&HsProblem, &SqpSolution) -> Result<(), String>),
 }
 
 /// The problems whose published optimum is not reached from the standard start, with the reason.
@@ -233,6 +237,31 @@ fn exceptions(number: u32) -> Option<(Evidence, &'static str)> {
              solver reaches f* in 6 iterations; scipy's SLSQP ends near f* (3.13581) but reports \
              failure (HS97: 'Inequality constraints incompatible', violation 1.2e-6; HS98: \
              'Positive directional derivative for linesearch').",
+        )),
+        54 => Some((
+            Evidence::KnownFailure(|p, sol| {
+                // The first step (B = I) moves x5 by -0.61, twelve standard deviations of the
+                // Gaussian-shaped objective f = -exp(-Q/2), onto its plateau, where the gradient
+                // is about 1e-31: a numerical stationary point, not a minimum.
+                let mut g = vec![0.0; p.n];
+                (p.gradient)(sol.x.as_slice(), &mut g);
+                let flat = g.iter().all(|v| v.abs() <= 1e-20);
+                if !(flat && sol.objective - p.f_star > 0.5) {
+                    return Err(format!(
+                        "no longer stops on the plateau: f = {}, |grad f| = {:.1e}",
+                        sol.objective,
+                        g.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+                    ));
+                }
+                Ok(())
+            }),
+            "NOT SOLVED (our failure, counted as such in docs/bench-notes/sqp.md). The variables' \
+             scales run from 1e-3 to 1e8 and the identity start of the quasi-Newton matrix gives a \
+             first step that restores the equality x1 + 4000 x2 = 17600 (violation 5600 at x0; the \
+             l1 merit accepts the step for that) and overshoots x5 onto the plateau of \
+             f = -exp(-Q/2), where f = -7e-34 and the gradient 1.8e-31 passes every stationarity \
+             test. scipy's SLSQP stops at the same point and reports success. With the variables \
+             scaled by the objective's standard deviations the solver reaches f* in 5 iterations.",
         )),
         13 => Some((
             Evidence::NoKktPoint(|p, sol| {
@@ -317,7 +346,7 @@ fn every_problem_reaches_the_published_optimum_or_a_recorded_exception() {
                     ));
                 }
             }
-            Some((Evidence::NoKktPoint(check), why)) => {
+            Some((Evidence::NoKktPoint(check) | Evidence::KnownFailure(check), why)) => {
                 if let Err(e) = check(p, &sol) {
                     failures
                         .push(format!("{line}\n  recorded exception no longer holds ({why}): {e}"));

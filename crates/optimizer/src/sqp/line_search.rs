@@ -9,6 +9,17 @@
 //! values are NaN or infinite is not compared at all: the step shrinks by `backtrack_max`.
 //! The second-order correction is tried by the solver between the full step and the first
 //! backtrack (see `solver.rs`).
+//!
+//! Near a solution the predicted decrease `-D` of the full step can fall to the size of the
+//! rounding error of `phi` itself, and the Armijo test then accepts or rejects by noise (and a
+//! run of rejections shrinks the step until it no longer moves `x`). When both `-D` and the
+//! actual increase `phi(x + d) - phi(x)` are at most `ROUNDING_LEVEL max(1, |phi(x)|)`, the
+//! solver takes the full step without the comparison (at most a few times in a row; the KKT test
+//! at the new point decides).
+
+/// Relative size of a merit change that is treated as rounding noise: `1e-11`, about `5e4 eps`
+/// (the objectives of the test problems sum terms up to `1e4` times larger than their value).
+const ROUNDING_LEVEL: f64 = 1e-11;
 
 /// The acceptance rule and the step-shrinking rule.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,6 +39,13 @@ impl Backtracking {
     pub(crate) fn accepts(&self, phi0: f64, dphi0: f64, alpha: f64, phi_trial: f64) -> bool {
         phi_trial.is_finite()
             && phi_trial <= phi0 + self.armijo * alpha * dphi0 + 10.0 * f64::EPSILON * phi0.abs()
+    }
+
+    /// Whether the full step's predicted decrease `-dphi0` and actual change `phi_trial - phi0`
+    /// are both within rounding noise of `phi0` (see the module documentation).
+    pub(crate) fn within_rounding(&self, phi0: f64, dphi0: f64, phi_trial: f64) -> bool {
+        let noise = ROUNDING_LEVEL * phi0.abs().max(1.0);
+        phi_trial.is_finite() && -dphi0 <= noise && phi_trial - phi0 <= noise
     }
 
     /// The next, shorter step after `alpha` was rejected with merit `phi_trial` (`None` when the
@@ -69,6 +87,16 @@ mod tests {
         assert!(!LS.accepts(1.0, -1.0, 1.0, 1.0));
         assert!(!LS.accepts(1.0, -1.0, 1.0, f64::NAN));
         assert!(!LS.accepts(1.0, -1.0, 1.0, f64::INFINITY));
+    }
+
+    #[test]
+    fn rounding_level_changes_are_recognised() {
+        // Predicted decrease 1e-13 and an increase of 1e-13 on phi = 6.75: noise.
+        assert!(LS.within_rounding(6.75, -1e-13, 6.75 + 1e-13));
+        // A real predicted decrease, or a real increase, is not.
+        assert!(!LS.within_rounding(6.75, -1e-6, 6.75 + 1e-13));
+        assert!(!LS.within_rounding(6.75, -1e-13, 6.75 + 1e-6));
+        assert!(!LS.within_rounding(6.75, -1e-13, f64::NAN));
     }
 
     #[test]

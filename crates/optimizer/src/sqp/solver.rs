@@ -209,6 +209,7 @@ impl SqpSolver {
             iterations: 0,
             merit: L1Merit::new(mi, me),
             kkt: KktResiduals::default(),
+            rounding_steps: 0,
         };
         let qp_solves_before = run.ws.qp.plain.solves + run.ws.qp.elastic.solves;
         let ipm_before = run.ws.qp.plain.clarabel_solves + run.ws.qp.elastic.clarabel_solves;
@@ -355,7 +356,14 @@ struct Run<'a, P: NonlinearProgram> {
     iterations: usize,
     merit: L1Merit,
     kkt: KktResiduals,
+    /// Consecutive full steps accepted at rounding level (see [`MAX_ROUNDING_STEPS`]).
+    rounding_steps: usize,
 }
+
+/// At most this many consecutive full steps are accepted by the rounding-level rule of
+/// [`Backtracking::within_rounding`]; beyond them the point is as good as the arithmetic allows
+/// and the search proceeds by the Armijo rule alone (and fails, ending the solve, if it must).
+const MAX_ROUNDING_STEPS: usize = 3;
 
 impl<P: NonlinearProgram> Run<'_, P> {
     fn constrained(&self) -> bool {
@@ -806,12 +814,29 @@ impl<P: NonlinearProgram> Run<'_, P> {
                 return Ok(SearchOutcome::Budget);
             }
             Self::set_trial(self.ws, alpha, false);
+            if self.ws.x_trial == self.ws.point.x {
+                // The step no longer changes x in floating point: no progress is possible.
+                return Ok(SearchOutcome::Failed);
+            }
             self.evaluate_trial(request)?;
             let finite = self.ws.trial.values_are_finite();
             let phi = finite.then(|| self.merit.value(merit, &self.ws.trial));
             if let Some(phi) = phi
                 && search.accepts(phi0, slope, alpha, phi)
             {
+                self.rounding_steps = 0;
+                return Ok(SearchOutcome::Accepted { alpha, corrected: false });
+            }
+            if alpha == 1.0
+                && let Some(phi) = phi
+                && self.rounding_steps < MAX_ROUNDING_STEPS
+                && search.within_rounding(phi0, slope, phi)
+                && l1_violation(&self.ws.trial) <= theta0.max(settings.feasibility_tol)
+            {
+                // Predicted and actual change of the merit are both at rounding level, where
+                // the Armijo comparison decides nothing: take the full step and let the KKT
+                // test at the new point judge it.
+                self.rounding_steps += 1;
                 return Ok(SearchOutcome::Accepted { alpha, corrected: false });
             }
             if alpha == 1.0
