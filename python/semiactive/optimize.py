@@ -76,11 +76,13 @@ Constraint = Mapping[str, Any]
 def minimize(
     fun: Callable[..., Any],
     x0: Any,
-    jac: Union[None, bool, Callable[[NDArray[np.float64]], Any]] = None,
+    jac: Union[None, bool, str, Callable[..., Any]] = None,
     bounds: Optional[Any] = None,
-    constraints: Union[Constraint, Sequence[Constraint]] = (),
+    constraints: Union[Constraint, Sequence[Any], Any] = (),
     tol: float = 1e-8,
     maxiter: int = 200,
+    *,
+    args: Tuple[Any, ...] = (),
 ) -> OptimizeResult:
     """Minimises ``fun(x)`` subject to constraints and bounds, with scipy's conventions.
 
@@ -89,15 +91,21 @@ def minimize(
             returns ``(f, gradient)``.
         x0: the start point (1-D); projected into the bounds.
         jac: the gradient: a callable ``jac(x) -> array (n,)``, ``True`` (``fun`` returns it),
-            or ``None`` for finite differences (central, one-sided next to a bound).
+            or ``None`` (also ``"2-point"`` / ``"3-point"``, scipy's names) for finite
+            differences (central, one-sided next to a bound).
         bounds: ``None``, a sequence of ``(min, max)`` pairs (``None`` for no bound), or an
             object with ``lb`` and ``ub`` (such as ``scipy.optimize.Bounds``).
         constraints: a dict or a sequence of dicts ``{"type": "ineq" | "eq", "fun": c,
             "jac": J (optional), "args": tuple (optional)}``; ``"ineq"`` means ``c(x) >= 0``.
-            ``c`` returns a scalar or a 1-D array; ``J`` an array of shape ``(m, n)``.
+            ``c`` returns a scalar or a 1-D array; ``J`` an array of shape ``(m, n)``. scipy's
+            ``LinearConstraint(A, lb, ub)`` and ``NonlinearConstraint(fun, lb, ub, jac=...)``
+            objects are accepted too (and may be mixed with dicts): each row with
+            ``lb == ub`` becomes an equality, each finite ``lb`` an inequality ``c - lb >= 0``
+            and each finite ``ub`` an inequality ``ub - c >= 0``.
         tol: absolute tolerance of stationarity, feasibility and complementarity (the relative
             stationarity tolerance is ``10 tol``).
         maxiter: iteration limit.
+        args: extra arguments passed to ``fun`` and ``jac`` (``fun(x, *args)``), as in scipy.
 
     Returns:
         An :class:`OptimizeResult`. Not converging is a status, not an exception.
@@ -117,8 +125,20 @@ def minimize(
         raise SettingsError(f"tol must be a positive finite number, got {tol!r}")
     if isinstance(maxiter, bool) or not isinstance(maxiter, int) or maxiter < 1:
         raise SettingsError(f"maxiter must be an integer >= 1, got {maxiter!r}")
+    if not isinstance(args, tuple):
+        args = (args,)
+    if isinstance(jac, str):
+        if jac not in ("2-point", "3-point"):
+            raise SemiactiveError(
+                f"jac={jac!r} is not supported: use a callable, True, None, '2-point' or '3-point'"
+            )
+        jac = None
+    if args:
+        fun = _bind(fun, args)
+        if callable(jac):
+            jac = _bind(jac, args)
     lower, upper = _bounds(bounds, n)
-    ineq, eq = _constraints(constraints)
+    ineq, eq = _constraints(constraints, n)
     raw = sqp_minimize(fun, x, jac, lower, upper, ineq, eq, float(tol), int(maxiter))
     result = OptimizeResult(raw)
     result["status"] = STATUS_CODES.get(result["status_name"], 8)
@@ -160,14 +180,21 @@ def _float(v: Any, where: str) -> float:
 Block = Tuple[Callable[..., Any], Optional[Callable[..., Any]]]
 
 
-def _constraints(constraints: Any) -> Tuple[List[Block], List[Block]]:
-    if isinstance(constraints, Mapping):
+def _constraints(constraints: Any, n: int) -> Tuple[List[Block], List[Block]]:
+    if isinstance(constraints, Mapping) or _is_constraint_object(constraints):
         constraints = [constraints]
     ineq: List[Block] = []
     eq: List[Block] = []
     for i, c in enumerate(constraints):
+        if _is_constraint_object(c):
+            for block_kind, block in _from_constraint_object(c, n, f"constraints[{i}]"):
+                (ineq if block_kind == "ineq" else eq).append(block)
+            continue
         if not isinstance(c, Mapping):
-            raise SemiactiveError(f"constraints[{i}] must be a dict with 'type' and 'fun'")
+            raise SemiactiveError(
+                f"constraints[{i}] must be a dict with 'type' and 'fun', or a scipy "
+                "LinearConstraint / NonlinearConstraint"
+            )
         unknown = sorted(set(c) - {"type", "fun", "jac", "args"})
         if unknown:
             raise SemiactiveError(f"constraints[{i}]: unknown key {unknown[0]!r}")
@@ -186,6 +213,87 @@ def _constraints(constraints: Any) -> Tuple[List[Block], List[Block]]:
             j = _bind(j, args) if j is not None else None
         (ineq if kind == "ineq" else eq).append((f, j))
     return ineq, eq
+
+
+def _is_constraint_object(c: Any) -> bool:
+    """Whether ``c`` looks like scipy's ``LinearConstraint`` (``A``) or ``NonlinearConstraint``
+    (``fun``), both with ``lb`` and ``ub``; duck-typed so that scipy need not be installed."""
+    return (
+        not isinstance(c, Mapping)
+        and hasattr(c, "lb")
+        and hasattr(c, "ub")
+        and (hasattr(c, "A") or callable(getattr(c, "fun", None)))
+    )
+
+
+def _from_constraint_object(c: Any, n: int, where: str) -> List[Tuple[str, Block]]:
+    """Rewrites ``lb <= c(x) <= ub`` as SLSQP-style blocks: the rows with ``lb == ub`` as one
+    equality block ``c(x) - lb = 0``, the finite ``lb`` as ``c(x) - lb >= 0``, the finite ``ub`` as
+    ``ub - c(x) >= 0``; rows with both bounds infinite are dropped. Scalar ``lb``/``ub`` apply to
+    every row (the number of rows of a ``NonlinearConstraint`` is that of its value)."""
+    lb = np.atleast_1d(np.asarray(c.lb, dtype=float))
+    ub = np.atleast_1d(np.asarray(c.ub, dtype=float))
+    if lb.ndim != 1 or ub.ndim != 1 or np.any(np.isnan(lb)) or np.any(np.isnan(ub)):
+        raise SemiactiveError(f"{where}: lb and ub must be numbers or 1-D arrays without NaN")
+    fun: Callable[..., Any]
+    jac: Optional[Callable[..., Any]]
+    if hasattr(c, "A"):
+        dense = c.A.toarray() if hasattr(c.A, "toarray") else c.A
+        a = np.atleast_2d(np.asarray(dense, dtype=float))
+        if a.ndim != 2 or a.shape[1] != n:
+            raise SemiactiveError(f"{where}: LinearConstraint A has shape {a.shape}, expected (m, {n})")
+
+        def linear(x: Any) -> Any:
+            return a @ np.asarray(x, dtype=float)
+
+        def linear_jac(x: Any) -> Any:
+            return a
+
+        fun, jac = linear, linear_jac
+    else:
+        fun = c.fun
+        jac = c.jac if callable(getattr(c, "jac", None)) else None
+
+    def bounds_for(m: int) -> Tuple[Any, Any]:
+        try:
+            lo, up = np.broadcast_to(lb, (m,)), np.broadcast_to(ub, (m,))
+        except ValueError:
+            raise SemiactiveError(
+                f"{where}: lb and ub must be scalars or have the constraint's {m} rows"
+            ) from None
+        if np.any(lo > up):
+            raise SemiactiveError(f"{where}: needs lb <= ub, got lb={lo}, ub={up}")
+        return lo, up
+
+    def select(kind: str, lo: Any, up: Any) -> Tuple[Any, float, Any]:
+        if kind == "eq":
+            return np.flatnonzero(lo == up), 1.0, lo
+        if kind == "lower":
+            return np.flatnonzero((lo != up) & np.isfinite(lo)), 1.0, lo
+        return np.flatnonzero((lo != up) & np.isfinite(up)), -1.0, up
+
+    # Which kinds have rows is known from lb/ub alone when they have the full length (or from
+    # a linear constraint's A); otherwise (scalar bounds) every row has the same kind.
+    m0 = a.shape[0] if hasattr(c, "A") else max(lb.size, ub.size)
+    lo0, up0 = bounds_for(m0)
+    out: List[Tuple[str, Block]] = []
+    for kind in ("eq", "lower", "upper"):
+        if select(kind, lo0, up0)[0].size == 0:
+            continue
+
+        def f(x: Any, kind: str = kind) -> Any:
+            v = np.atleast_1d(np.asarray(fun(x), dtype=float))
+            rows, sign, offset = select(kind, *bounds_for(v.size))
+            return sign * (v[rows] - offset[rows])
+
+        def j(x: Any, kind: str = kind) -> Any:
+            assert jac is not None
+            d = np.atleast_2d(np.asarray(jac(x), dtype=float))
+            rows, sign, _ = select(kind, *bounds_for(d.shape[0]))
+            return sign * d[rows, :]
+
+        out.append(("eq" if kind == "eq" else "ineq", (f, j if jac is not None else None)))
+    return out
 
 
 def _bind(f: Callable[..., Any], args: Tuple[Any, ...]) -> Callable[..., Any]:

@@ -243,3 +243,55 @@ def test_constraint_size_must_not_change() -> None:
 
     with pytest.raises(sa.ShapeError, match="must return 2 value"):
         sa.minimize(lambda x: float(x @ x), [1.0, 1.0], constraints={"type": "ineq", "fun": cons})
+
+
+def test_scipy_constraint_objects_match_the_dict_form_and_slsqp() -> None:
+    # HS71 written with scipy's LinearConstraint / NonlinearConstraint objects: the product
+    # constraint as a one-sided nonlinear constraint, the sum of squares as an equality
+    # (lb == ub), plus a two-sided linear constraint that is inactive at x*.
+    p = hs.by_number(71)
+    assert p is not None
+    product = scipy.optimize.NonlinearConstraint(lambda x: x[0] * x[1] * x[2] * x[3], 25.0, np.inf,
+                                                 jac=lambda x: np.array([[x[1] * x[2] * x[3], x[0] * x[2] * x[3],
+                                                                          x[0] * x[1] * x[3], x[0] * x[1] * x[2]]]))
+    squares = scipy.optimize.NonlinearConstraint(lambda x: x @ x, 40.0, 40.0, jac=lambda x: 2.0 * x[None, :])
+    box = scipy.optimize.LinearConstraint(np.ones((1, 4)), 4.0, 20.0)
+    bounds = scipy.optimize.Bounds(p.lower, p.upper)
+    r = sa.minimize(p.fun, p.x0, jac=p.grad, bounds=bounds, constraints=[product, squares, box])
+    ref = slsqp(p)
+    assert r.success, r.message
+    assert r.fun == pytest.approx(p.f_star, rel=1e-7) and r.fun == pytest.approx(ref.fun, rel=1e-7)
+    # the multipliers follow the blocks: equality first (squares), then product, box (lb), box (ub)
+    assert r.multipliers_eq.shape == (1,) and r.multipliers_ineq.shape == (3,)
+    assert r.multipliers_ineq[1] == pytest.approx(0.0, abs=1e-8) and r.multipliers_ineq[2] == pytest.approx(0.0, abs=1e-8)
+    # without Jacobians (finite differences) and mixed with a dict the answer is the same
+    r2 = sa.minimize(p.fun, p.x0, jac="3-point", bounds=bounds,
+                     constraints=[scipy.optimize.NonlinearConstraint(product.fun, 25.0, np.inf),
+                                  {"type": "eq", "fun": lambda x: x @ x - 40.0}])
+    assert r2.success and r2.fun == pytest.approx(p.f_star, rel=1e-6)
+
+
+def test_vector_nonlinear_constraint_with_scalar_bounds() -> None:
+    # min (x0 - 2)^2 + (x1 - 2)^2 with 0 <= x_i^2 <= 1 componentwise (scalar lb, ub, two rows)
+    con = scipy.optimize.NonlinearConstraint(lambda x: x**2, 0.0, 1.0, jac=lambda x: np.diag(2.0 * x))
+    r = sa.minimize(lambda x: (x[0] - 2.0) ** 2 + (x[1] - 2.0) ** 2, [0.5, 0.5], constraints=con)
+    assert r.success
+    np.testing.assert_allclose(r.x, [1.0, 1.0], atol=1e-7)
+    assert r.multipliers_ineq.shape == (4,)  # two lower rows, two upper rows
+
+
+def test_args_reach_fun_and_jac() -> None:
+    r = sa.minimize(lambda x, a, b: (x[0] - a) ** 2 + (x[1] - b) ** 2, [0.0, 0.0],
+                    jac=lambda x, a, b: np.array([2 * (x[0] - a), 2 * (x[1] - b)]), args=(3.0, -1.0))
+    assert r.success
+    np.testing.assert_allclose(r.x, [3.0, -1.0], atol=1e-8)
+
+
+def test_bad_scipy_style_input_is_a_clear_error() -> None:
+    with pytest.raises(sa.SemiactiveError, match="jac='cs' is not supported"):
+        sa.minimize(lambda x: float(x @ x), [1.0], jac="cs")
+    with pytest.raises(sa.SemiactiveError, match=r"constraints\[0\]: needs lb <= ub"):
+        sa.minimize(lambda x: float(x @ x), [1.0],
+                    constraints=[scipy.optimize.NonlinearConstraint(lambda x: x, np.array([2.0]), np.array([2.0]) - 1.0)])
+    with pytest.raises(sa.SemiactiveError, match=r"constraints\[0\]: LinearConstraint A has shape"):
+        sa.minimize(lambda x: float(x @ x), [1.0, 2.0], constraints=scipy.optimize.LinearConstraint(np.ones((1, 3)), 0.0, 1.0))
