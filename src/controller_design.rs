@@ -52,6 +52,9 @@ pub enum DesignError {
         /// `"kalman_speeds"` or `"rms_speeds"`.
         field: &'static str,
     },
+    /// The controller's sample rate is outside the range its configuration accepts.
+    #[error("sample_rate_hz must be in [1, 1e6] Hz, got {0}")]
+    SampleRate(f64),
     /// The Riccati equation of the Kalman design did not converge.
     #[error("the Kalman design at {speed} m/s did not converge ({status:?})")]
     KalmanNotConverged {
@@ -265,12 +268,18 @@ pub fn road_rms_table<const R: usize, const B: usize>(
 /// The controller settings for `car` around `schedule` (default tuning, tables designed here).
 ///
 /// # Errors
+/// [`DesignError::SampleRate`] if `options.sample_rate_hz` is outside `[1, 1e6]` Hz, else
 /// [`DesignError`] from the table designs.
 pub fn design_settings<const R: usize, const B: usize>(
     car: &QuarterCar,
     schedule: &Schedule<R, B>,
     options: &DesignOptions,
 ) -> Result<Settings<R, B>, DesignError> {
+    // The range `Config::new` accepts, checked before the Kalman design runs at that rate.
+    let fs = options.sample_rate_hz;
+    if !(fs.is_finite() && (1.0..=1.0e6).contains(&fs)) {
+        return Err(DesignError::SampleRate(fs));
+    }
     let roads = schedule_roads(schedule)?;
     let nominal = match options.kalman_road {
         Some(r) => r,

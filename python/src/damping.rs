@@ -335,14 +335,18 @@ impl PySchedule {
     }
 
     /// (c1, c2) [Ns/m] of a road (its name or row index) and a band index. Raises
-    /// UnknownNameError for an unknown road name, IndexError for an index out of range.
+    /// UnknownNameError for an unknown road name, IndexOutOfRangeError (a ValueError and an
+    /// IndexError) for an index out of range.
     fn lookup(&self, road: &Bound<'_, PyAny>, band_index: usize) -> PyResult<(f64, f64)> {
         let r = self.road_index(road)?;
         self.inner.lookup(r, band_index).ok_or_else(|| {
-            pyo3::exceptions::PyIndexError::new_err(format!(
-                "band_index {band_index} out of range (the schedule has {} bands)",
-                self.inner.policies.len()
-            ))
+            crate::errors::index_error(
+                road.py(),
+                format!(
+                    "band_index {band_index} out of range (the schedule has {} bands)",
+                    self.inner.policies.len()
+                ),
+            )
         })
     }
 
@@ -421,10 +425,13 @@ impl PySchedule {
         if i < self.inner.roads.len() {
             Ok(i)
         } else {
-            Err(pyo3::exceptions::PyIndexError::new_err(format!(
-                "road index {i} out of range (the schedule has {} roads)",
-                self.inner.roads.len()
-            )))
+            Err(crate::errors::index_error(
+                road.py(),
+                format!(
+                    "road index {i} out of range (the schedule has {} roads)",
+                    self.inner.roads.len()
+                ),
+            ))
         }
     }
 }

@@ -151,6 +151,7 @@ fn damping_error_with(err: &RustDampingError, msg: String) -> PyErr {
         RustDampingError::UnknownName { .. } => UnknownNameError::new_err(msg),
         RustDampingError::Shape(_) => ShapeError::new_err(msg),
         RustDampingError::Solver(_) => SolverError::new_err(msg),
+        RustDampingError::DegenerateBand { .. } => BandError::new_err(msg),
     }
 }
 
@@ -174,7 +175,9 @@ pub fn simulation_error(err: SimulationError) -> PyErr {
             ParameterError::new_err(msg)
         }
         SimulationError::EmptyProfile => ShapeError::new_err(msg),
-        SimulationError::IncommensurateRate { .. } => SettingsError::new_err(msg),
+        SimulationError::IncommensurateRate { .. } | SimulationError::TooLong { .. } => {
+            SettingsError::new_err(msg)
+        }
         SimulationError::NonFiniteForce { .. } => SolverError::new_err(msg),
         #[allow(unreachable_patterns)]
         _ => SemiactiveError::new_err(msg),
@@ -188,5 +191,43 @@ pub fn design_error(err: DesignError) -> PyErr {
         DesignError::Simulation(s) => simulation_error(s),
         DesignError::KalmanNotConverged { .. } => SolverError::new_err(err.to_string()),
         _ => SettingsError::new_err(err.to_string()),
+    }
+}
+
+/// Name of the exception class for an index out of range: a subclass of both
+/// [`SemiactiveError`] (so of `ValueError`) and Python's `IndexError`, created when the module
+/// initialises (`create_exception!` takes one base only).
+pub const INDEX_ERROR_NAME: &str = "IndexOutOfRangeError";
+
+/// Creates the [`INDEX_ERROR_NAME`] class and adds it to the module `m`.
+pub fn add_index_error(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    let bases = pyo3::types::PyTuple::new(
+        py,
+        [
+            py.get_type::<SemiactiveError>().into_any(),
+            py.get_type::<pyo3::exceptions::PyIndexError>().into_any(),
+        ],
+    )?;
+    let dict = pyo3::types::PyDict::new(py);
+    dict.set_item("__module__", "semiactive._native")?;
+    dict.set_item(
+        "__doc__",
+        "An index (a schedule's road or band index) out of range: a SemiactiveError (so a \
+         ValueError) and an IndexError.",
+    )?;
+    let cls = py.import("builtins")?.getattr("type")?.call1((INDEX_ERROR_NAME, bases, dict))?;
+    m.add(INDEX_ERROR_NAME, cls)
+}
+
+/// The [`INDEX_ERROR_NAME`] exception with message `msg`.
+pub fn index_error(py: Python<'_>, msg: String) -> PyErr {
+    let made = py
+        .import("semiactive._native")
+        .and_then(|m| m.getattr(INDEX_ERROR_NAME))
+        .and_then(|cls| cls.call1((msg.clone(),)));
+    match made {
+        Ok(value) => PyErr::from_value(value),
+        Err(_) => pyo3::exceptions::PyIndexError::new_err(msg),
     }
 }

@@ -75,6 +75,7 @@ mod _native {
         m.add("PAPER_BANDS", pyo3::types::PyTuple::new(m.py(), bands)?)?;
         m.add("GRAVITY", GRAVITY)?;
         m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+        crate::errors::add_index_error(m)?;
         Ok(())
     }
 }

@@ -156,6 +156,18 @@ pub fn simulate_run<'py>(
                     "sample_rate_hz must be positive and finite, got {sample_rate_hz}"
                 )));
             }
+            // The controller period must be a whole number of integration steps; checked here,
+            // before the (costly) controller design, with the fields' Python names.
+            let ratio = 1.0 / (sample_rate_hz * dt);
+            if dt.is_finite()
+                && dt > 0.0
+                && !(ratio >= 0.5 && (ratio - ratio.round()).abs() <= 1e-6 * ratio)
+            {
+                return Err(SettingsError::new_err(format!(
+                    "sample_rate_hz = {sample_rate_hz} Hz: the controller period must be a whole \
+                     multiple of dt = {dt} s"
+                )));
+            }
             let prediction = match rms_prediction {
                 "linear" => RmsPrediction::Linear,
                 "semi_active" => RmsPrediction::SemiActive { duration_s: 120.0, seed: 2024 },

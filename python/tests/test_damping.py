@@ -115,6 +115,7 @@ def test_rough_road_reports_infeasibility_as_a_status() -> None:
         ({"constraints": ["fd_mid"]}, sa.UnknownNameError, "fd_mid"),
         ({"objective": "comfort"}, sa.UnknownNameError, "comfort"),
         ({"band": (8.0, 4.0)}, sa.BandError, "f1 must be below f2"),
+        ({"band": (0.0, 1e-300)}, sa.BandError, "nothing to minimise"),
     ],
 )
 def test_bad_settings(kwargs, error, match: str) -> None:  # type: ignore[no-untyped-def]
@@ -144,10 +145,13 @@ def test_schedule_shape_and_lookup(paper_schedule) -> None:  # type: ignore[no-u
             assert cell == sa.optimize_band(s.car, road, s.speed, band)
     with pytest.raises(sa.UnknownNameError, match="gravel"):
         s.lookup("gravel", 0)
-    with pytest.raises(IndexError):
+    with pytest.raises(sa.IndexOutOfRangeError, match="road index 5"):
         s.lookup(5, 0)
-    with pytest.raises(IndexError):
+    with pytest.raises(sa.IndexOutOfRangeError, match="band_index 4"):
         s.lookup("asphalt", 4)
+    # an index out of range is bad input (a ValueError) and an IndexError
+    assert issubclass(sa.IndexOutOfRangeError, sa.SemiactiveError)
+    assert issubclass(sa.IndexOutOfRangeError, ValueError) and issubclass(sa.IndexOutOfRangeError, IndexError)
     assert "3 roads x 4 bands" in repr(s)
 
 

@@ -104,6 +104,12 @@ def test_controller_uses_the_schedule_and_beats_passive(closed_loop) -> None:  #
         ({"noise_std": -1.0}, sa.ParameterError, "noise_std"),
         ({"rms_prediction": "exact"}, sa.SettingsError, "rms_prediction"),
         ({"warm_up": -1.0}, sa.ParameterError, "warm_up"),
+        ({"sample_rate_hz": 1e300}, sa.SettingsError, "sample_rate_hz"),
+        ({"sample_rate_hz": 1e-300}, sa.SettingsError, "sample_rate_hz"),
+        ({"law": "linear", "dt": 1e-300}, sa.SettingsError, "integration steps"),
+        ({"law": "linear", "segments": [("asphalt", 20.0, 1e300)]}, sa.SettingsError, "integration steps"),
+        ({"law": "linear", "record_every": 1, "segments": [("asphalt", 20.0, 2e4)]}, sa.SettingsError,
+         "recorded samples"),
     ],
 )
 def test_bad_input(kwargs, error, match: str) -> None:  # type: ignore[no-untyped-def]

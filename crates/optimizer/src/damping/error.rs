@@ -18,6 +18,20 @@ pub enum DampingError {
         /// What is wrong with it.
         reason: &'static str,
     },
+    /// The objective has no variance to minimise in the band (zero, or not finite, at the box
+    /// centre): the band is too narrow or lies where the response vanishes.
+    #[error(
+        "band [{f1}, {f2}) Hz: the objective's variance there is {value} at the box centre, \
+         nothing to minimise (the band is too narrow or carries no response)"
+    )]
+    DegenerateBand {
+        /// Lower band edge [Hz].
+        f1: f64,
+        /// Upper band edge [Hz] (infinite for an open band).
+        f2: f64,
+        /// The objective's variance at `c1 = c2 = c_max / 2`.
+        value: f64,
+    },
     /// The SQP settings are invalid.
     #[error(transparent)]
     Sqp(#[from] SettingsError),

@@ -145,9 +145,12 @@ impl BandProblem {
         let centre = 0.5 * settings.c_max;
         let reference = p.measure(centre, centre)?.objective.value;
         if !(reference.is_finite() && reference > 0.0) {
-            return Err(DampingError::Solver(format!(
-                "objective scale {reference} at the box centre"
-            )));
+            let band = p.policy.band;
+            return Err(DampingError::DegenerateBand {
+                f1: band.f1_hz(),
+                f2: band.f2_hz(),
+                value: reference,
+            });
         }
         p.objective_scale = reference;
         Ok(p)

@@ -32,6 +32,18 @@ pub enum SimulationError {
         /// The integration step [s].
         dt: f64,
     },
+    /// The run would take more integration steps, or record more samples, than
+    /// [`MAX_STEPS`](crate::simulation::MAX_STEPS) / [`MAX_RECORDED`](crate::simulation::MAX_RECORDED)
+    /// (a duration far too long for `dt`, or a `dt` far too small).
+    #[error("{what}: {count} exceeds the limit of {limit} (duration / dt too large)")]
+    TooLong {
+        /// `"integration steps"` or `"recorded samples"`.
+        what: &'static str,
+        /// How many the run would need.
+        count: f64,
+        /// The limit.
+        limit: f64,
+    },
     /// The force law returned a non-finite force.
     #[error("the force law returned a non-finite force ({value}) at t = {t} s")]
     NonFiniteForce {

@@ -22,4 +22,7 @@ pub use force_law::{ForceLaw, LinearDamper};
 pub use integrator::{CarState, derivative};
 pub use profile::{Harmonic, RoadProfile, RoadSegment};
 pub use road_generator::RoadGenerator;
-pub use run::{ForceSampling, SimState, SimulationOptions, SimulationResult, Trace, simulate};
+pub use run::{
+    ForceSampling, MAX_RECORDED, MAX_STEPS, SimState, SimulationOptions, SimulationResult, Trace,
+    simulate,
+};

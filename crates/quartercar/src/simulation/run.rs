@@ -152,13 +152,22 @@ fn outputs(car: &QuarterCar, s: &CarState, zr: f64, u: f64) -> [f64; 6] {
     ]
 }
 
+/// Most integration steps one run may take: `1e9` (about 140 h of road at the default 0.5 ms).
+pub const MAX_STEPS: usize = 1_000_000_000;
+
+/// Most samples one run may record (each holds the six outputs and the force law's report):
+/// `2e7` (about 1 GB).
+pub const MAX_RECORDED: usize = 20_000_000;
+
 /// Simulates `car` over `profile` from rest at the static equilibrium, with the damper force from
 /// `law`.
 ///
 /// # Errors
 /// [`SimulationError`] naming `dt`, `warm_up`, `batch_duration` or `sampling.rate_hz` if not
 /// positive and finite, [`SimulationError::IncommensurateRate`] if the controller period is not a
-/// whole number of steps, [`SimulationError::NonFiniteForce`] if the law returns NaN or infinity.
+/// whole number of steps, [`SimulationError::TooLong`] past [`MAX_STEPS`] steps or
+/// [`MAX_RECORDED`] recorded samples, [`SimulationError::NonFiniteForce`] if the law returns NaN
+/// or infinity.
 pub fn simulate<L: ForceLaw>(
     car: &QuarterCar,
     profile: &RoadProfile,
@@ -180,7 +189,22 @@ pub fn simulate<L: ForceLaw>(
             Some(n as usize)
         }
     };
-    let steps = (profile.duration() / dt).round() as usize;
+    let steps_f = (profile.duration() / dt).round();
+    if steps_f > MAX_STEPS as f64 {
+        return Err(SimulationError::TooLong {
+            what: "integration steps",
+            count: steps_f,
+            limit: MAX_STEPS as f64,
+        });
+    }
+    if options.record_every > 0 && steps_f / options.record_every as f64 > MAX_RECORDED as f64 {
+        return Err(SimulationError::TooLong {
+            what: "recorded samples",
+            count: steps_f / options.record_every as f64,
+            limit: MAX_RECORDED as f64,
+        });
+    }
+    let steps = steps_f as usize;
     let warm_steps = (warm_up / dt).round() as usize;
     let mut road = RoadGenerator::new(profile, options.seed);
     let mut s = CarState::default();
@@ -288,6 +312,18 @@ mod tests {
         assert!(matches!(
             simulate(&car, &profile, &mut law, &bad),
             Err(SimulationError::IncommensurateRate { .. })
+        ));
+        // a step far too small for the duration is refused before it runs
+        let bad = SimulationOptions { dt: 1e-300, ..Default::default() };
+        assert!(matches!(
+            simulate(&car, &profile, &mut law, &bad),
+            Err(SimulationError::TooLong { what: "integration steps", .. })
+        ));
+        let long = RoadProfile::constant(Road::asphalt(), 20.0, 2e4).unwrap();
+        let bad = SimulationOptions { record_every: 1, ..Default::default() };
+        assert!(matches!(
+            simulate(&car, &long, &mut law, &bad),
+            Err(SimulationError::TooLong { what: "recorded samples", .. })
         ));
         let opts = SimulationOptions { warm_up: 0.5, batch_duration: 0.5, ..Default::default() };
         let a = simulate(&car, &profile, &mut law, &opts).unwrap();
