@@ -1,6 +1,6 @@
 """Typed interface of the native module ``semiactive._native`` (checked by mypy.stubtest)."""
 
-from typing import Any, Callable, List, Mapping, Optional, Tuple, Union, final, overload
+from typing import Any, Callable, Dict, List, Mapping, Optional, Tuple, Union, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -210,6 +210,7 @@ def sqp_minimize(
     eq: List[Tuple[Callable[[NDArray[np.float64]], Any], Optional[Callable[[NDArray[np.float64]], Any]]]],
     tol: float,
     maxiter: int,
+    callback: Optional[Callable[[NDArray[np.float64], Dict[str, Any]], Any]] = None,
 ) -> dict[str, Any]: ...
 
 @final

@@ -13,6 +13,7 @@ and QP subproblems solved by Clarabel.
 
 from __future__ import annotations
 
+import inspect
 import math
 from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
@@ -83,6 +84,7 @@ def minimize(
     maxiter: int = 200,
     *,
     args: Tuple[Any, ...] = (),
+    callback: Optional[Callable[..., Any]] = None,
 ) -> OptimizeResult:
     """Minimises ``fun(x)`` subject to constraints and bounds, with scipy's conventions.
 
@@ -106,6 +108,12 @@ def minimize(
             stationarity tolerance is ``10 tol``).
         maxiter: iteration limit.
         args: extra arguments passed to ``fun`` and ``jac`` (``fun(x, *args)``), as in scipy.
+        callback: called after each iteration, as in scipy: ``callback(xk)`` with a copy of the
+            iterate, or, if its only parameter is named ``intermediate_result``,
+            ``callback(intermediate_result)`` with an :class:`OptimizeResult` holding ``x``,
+            ``fun``, ``nit``, ``nfev``, ``njev``, ``constraint_violation``, ``stationarity`` and
+            ``step_length``. Raising ``StopIteration`` in it ends the solve (status
+            ``Stopped``); any other exception propagates.
 
     Returns:
         An :class:`OptimizeResult`. Not converging is a status, not an exception.
@@ -139,11 +147,33 @@ def minimize(
             jac = _bind(jac, args)
     lower, upper = _bounds(bounds, n)
     ineq, eq = _constraints(constraints, n)
-    raw = sqp_minimize(fun, x, jac, lower, upper, ineq, eq, float(tol), int(maxiter))
+    if callback is not None and not callable(callback):
+        raise TypeError("callback must be callable or None")
+    native_callback = None if callback is None else _native_callback(callback)
+    raw = sqp_minimize(fun, x, jac, lower, upper, ineq, eq, float(tol), int(maxiter), native_callback)
     result = OptimizeResult(raw)
     result["status"] = STATUS_CODES.get(result["status_name"], 8)
     result["multipliers"] = np.concatenate([result["multipliers_eq"], result["multipliers_ineq"]])
     return result
+
+
+def _native_callback(callback: Callable[..., Any]) -> Callable[[Any, Dict[str, Any]], Any]:
+    """Adapts a scipy-style callback to the native ``callback(xk, info)``."""
+    try:
+        params = list(inspect.signature(callback).parameters)
+    except (TypeError, ValueError):
+        params = []
+    if params == ["intermediate_result"]:
+
+        def with_result(xk: Any, info: Dict[str, Any]) -> Any:
+            return callback(intermediate_result=OptimizeResult(x=xk, **info))
+
+        return with_result
+
+    def with_x(xk: Any, info: Dict[str, Any]) -> Any:
+        return callback(xk)
+
+    return with_x
 
 
 def _bounds(bounds: Any, n: int) -> Tuple[List[float], List[float]]:

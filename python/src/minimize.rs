@@ -8,6 +8,7 @@
 //! solver's abort mechanism (`SolveError::Aborted`) and is re-raised unchanged.
 
 use std::cell::{Cell, RefCell};
+use std::ops::ControlFlow;
 
 use numpy::PyArray1;
 use pyo3::exceptions::PyTypeError;
@@ -15,7 +16,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use semiactive_optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, DMatrix, DVector, Evaluation, EvaluationRequest,
-    Gradient, NonlinearProgram, Objective, ProblemSize, SqpSettings, SqpSolver,
+    Gradient, IterationLog, NonlinearProgram, Objective, ProblemSize, SqpSettings, SqpSolver,
 };
 
 use crate::args::real_array;
@@ -312,15 +313,18 @@ type BlockSpec<'py> = (Bound<'py, PyAny>, Option<Bound<'py, PyAny>>);
 
 /// Runs the SQP solver on Python callbacks (see ``semiactive.minimize`` for the public API).
 ///
-/// sqp_minimize(fun, x0, jac, lower, upper, ineq, eq, tol, maxiter) -> dict
+/// sqp_minimize(fun, x0, jac, lower, upper, ineq, eq, tol, maxiter, callback=None) -> dict
 ///
 /// fun(x) -> f, or (f, g) when jac is True; jac: None (finite differences), True, or a callable
 /// jac(x) -> g; lower/upper: bounds (length n, +-inf for none); ineq/eq: lists of (fun, jac or
 /// None) with fun(x) >= 0 (ineq) or == 0 (eq), scalar or 1-D; tol: absolute stationarity,
 /// feasibility and complementarity tolerance (relative stationarity 10 tol); maxiter: iteration
-/// limit. An exception raised by a callback propagates unchanged.
+/// limit; callback: None or callback(xk, info) after each iteration (xk a copy of the iterate,
+/// info a dict: nit, fun, constraint_violation, stationarity, step_length, nfev, njev); raising
+/// StopIteration in it ends the solve with status Stopped. An exception raised by a callback
+/// propagates unchanged.
 #[pyfunction]
-#[pyo3(signature = (fun, x0, jac, lower, upper, ineq, eq, tol, maxiter))]
+#[pyo3(signature = (fun, x0, jac, lower, upper, ineq, eq, tol, maxiter, callback=None))]
 #[allow(clippy::too_many_arguments)] // one argument per part of the problem
 pub fn sqp_minimize<'py>(
     py: Python<'py>,
@@ -333,6 +337,7 @@ pub fn sqp_minimize<'py>(
     eq: Vec<BlockSpec<'py>>,
     tol: f64,
     maxiter: usize,
+    callback: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let x0 = real_array(x0, "x0")?;
     if x0.ndim() != 1 {
@@ -403,7 +408,29 @@ pub fn sqp_minimize<'py>(
         njev: Cell::new(0),
         combined_cache: RefCell::new(None),
     };
-    let solution = solver.solve(&program, &DVector::from_vec(x0)).map_err(solve_error)?;
+    let callback = callback.filter(|c| !c.is_none());
+    let mut raised: Option<PyErr> = None;
+    let solution = solver
+        .solve_with_callback(&program, &DVector::from_vec(x0), |log| {
+            let Some(cb) = callback.as_ref() else {
+                return ControlFlow::Continue(());
+            };
+            let counts = (program.nfev.get(), program.njev.get());
+            match report_iteration(py, cb, log, counts) {
+                Ok(()) => ControlFlow::Continue(()),
+                Err(e) if e.is_instance_of::<pyo3::exceptions::PyStopIteration>(py) => {
+                    ControlFlow::Break(())
+                }
+                Err(e) => {
+                    raised = Some(e);
+                    ControlFlow::Break(())
+                }
+            }
+        })
+        .map_err(solve_error)?;
+    if let Some(e) = raised {
+        return Err(e);
+    }
     let d = PyDict::new(py);
     d.set_item("x", PyArray1::from_slice(py, solution.x.as_slice()))?;
     d.set_item("fun", solution.objective)?;
@@ -426,4 +453,23 @@ pub fn sqp_minimize<'py>(
     d.set_item("kkt", kkt)?;
     d.set_item("qp_solves", solution.qp_solves)?;
     Ok(d)
+}
+
+/// Calls the Python `callback(xk, info)` for one SQP iteration.
+fn report_iteration(
+    py: Python<'_>,
+    callback: &Bound<'_, PyAny>,
+    log: &IterationLog<'_>,
+    (nfev, njev): (usize, usize),
+) -> PyResult<()> {
+    let info = PyDict::new(py);
+    info.set_item("nit", log.iteration)?;
+    info.set_item("fun", log.objective)?;
+    info.set_item("constraint_violation", log.constraint_violation)?;
+    info.set_item("stationarity", log.kkt.stationarity)?;
+    info.set_item("step_length", log.step_length)?;
+    info.set_item("nfev", nfev)?;
+    info.set_item("njev", njev)?;
+    callback.call1((PyArray1::from_slice(py, log.x.as_slice()), info))?;
+    Ok(())
 }

@@ -296,3 +296,41 @@ def test_bad_scipy_style_input_is_a_clear_error() -> None:
                     constraints=[scipy.optimize.NonlinearConstraint(lambda x: x, np.array([2.0]), np.array([2.0]) - 1.0)])
     with pytest.raises(sa.SemiactiveError, match=r"constraints\[0\]: LinearConstraint A has shape"):
         sa.minimize(lambda x: float(x @ x), [1.0, 2.0], constraints=scipy.optimize.LinearConstraint(np.ones((1, 3)), 0.0, 1.0))
+
+
+def test_callback_sees_every_iteration_and_can_stop_the_solve() -> None:
+    p = hs.by_number(71)
+    assert p is not None
+    seen: List[Any] = []
+    r = sa.minimize(**scipy_style(p), callback=lambda xk: seen.append(xk.copy()))
+    assert r.success and len(seen) == r.nit
+    np.testing.assert_allclose(seen[-1], r.x)
+    # scipy's newer form: a single parameter named intermediate_result gets an OptimizeResult
+    results: List[Any] = []
+
+    def record(intermediate_result: sa.OptimizeResult) -> None:
+        results.append(intermediate_result)
+
+    sa.minimize(**scipy_style(p), callback=record)
+    assert [res.nit for res in results] == list(range(1, r.nit + 1))
+    assert results[-1].fun == pytest.approx(r.fun) and results[-1].constraint_violation < 1e-6
+    # StopIteration ends the solve with status Stopped after that iteration
+    def stop_at_two(xk: np.ndarray) -> None:
+        if len(seen2) == 1:
+            raise StopIteration
+        seen2.append(xk)
+
+    seen2: List[Any] = []
+    r2 = sa.minimize(**scipy_style(p), callback=stop_at_two)
+    assert r2.status_name == "Stopped" and not r2.success and r2.nit == 2
+    # any other exception propagates unchanged
+    class Boom(Exception):
+        pass
+
+    def boom(xk: np.ndarray) -> None:
+        raise Boom("from the callback")
+
+    with pytest.raises(Boom, match="from the callback"):
+        sa.minimize(**scipy_style(p), callback=boom)
+    with pytest.raises(TypeError, match="callback"):
+        sa.minimize(**scipy_style(p), callback=3)
