@@ -52,7 +52,8 @@ pub enum DesignError {
         /// `"kalman_speeds"` or `"rms_speeds"`.
         field: &'static str,
     },
-    /// The controller's sample rate is outside the range its configuration accepts.
+    /// The controller's sample rate is outside the range its configuration accepts
+    /// ([`SAMPLE_RATE_RANGE_HZ`](semiactive_controller::SAMPLE_RATE_RANGE_HZ)).
     #[error("sample_rate_hz must be in [1, 1e6] Hz, got {0}")]
     SampleRate(f64),
     /// The Riccati equation of the Kalman design did not converge.
@@ -277,7 +278,8 @@ pub fn design_settings<const R: usize, const B: usize>(
 ) -> Result<Settings<R, B>, DesignError> {
     // The range `Config::new` accepts, checked before the Kalman design runs at that rate.
     let fs = options.sample_rate_hz;
-    if !(fs.is_finite() && (1.0..=1.0e6).contains(&fs)) {
+    let (lo, hi) = semiactive_controller::SAMPLE_RATE_RANGE_HZ;
+    if !(fs.is_finite() && (f64::from(lo)..=f64::from(hi)).contains(&fs)) {
         return Err(DesignError::SampleRate(fs));
     }
     let roads = schedule_roads(schedule)?;

@@ -280,9 +280,12 @@ def _from_constraint_object(c: Any, n: int, where: str) -> List[Tuple[str, Block
             return a
 
         fun, jac = linear, linear_jac
+        m0 = a.shape[0]
     else:
         fun = c.fun
         jac = c.jac if callable(getattr(c, "jac", None)) else None
+        # rows known from lb/ub when they have the full length; else every row has one kind
+        m0 = max(lb.size, ub.size)
 
     def bounds_for(m: int) -> Tuple[Any, Any]:
         try:
@@ -302,9 +305,6 @@ def _from_constraint_object(c: Any, n: int, where: str) -> List[Tuple[str, Block
             return np.flatnonzero((lo != up) & np.isfinite(lo)), 1.0, lo
         return np.flatnonzero((lo != up) & np.isfinite(up)), -1.0, up
 
-    # Which kinds have rows is known from lb/ub alone when they have the full length (or from
-    # a linear constraint's A); otherwise (scalar bounds) every row has the same kind.
-    m0 = a.shape[0] if hasattr(c, "A") else max(lb.size, ub.size)
     lo0, up0 = bounds_for(m0)
     out: List[Tuple[str, Block]] = []
     for kind in ("eq", "lower", "upper"):

@@ -10,8 +10,8 @@ use semiactive::controller_design::{ControllerLaw, DesignOptions, RmsPrediction,
 use semiactive_controller::PaperSchedule;
 use semiactive_quartercar::Output;
 use semiactive_quartercar::simulation::{
-    ForceLaw, ForceSampling, LinearDamper, RoadProfile, RoadSegment, SimulationOptions,
-    SimulationResult, simulate,
+    ForceLaw, ForceSampling, LinearDamper, RoadProfile, RoadSegment, SimulationError,
+    SimulationOptions, SimulationResult, hold_steps, simulate,
 };
 
 use crate::damping::PySchedule;
@@ -157,15 +157,12 @@ pub fn simulate_run<'py>(
                 )));
             }
             // The controller period must be a whole number of integration steps; checked here,
-            // before the (costly) controller design, with the fields' Python names.
-            let ratio = 1.0 / (sample_rate_hz * dt);
-            if dt.is_finite()
-                && dt > 0.0
-                && !(ratio >= 0.5 && (ratio - ratio.round()).abs() <= 1e-6 * ratio)
+            // before the (costly) controller design, with the field's Python name.
+            if let Err(e @ SimulationError::IncommensurateRate { .. }) =
+                hold_steps(sample_rate_hz, dt)
             {
                 return Err(SettingsError::new_err(format!(
-                    "sample_rate_hz = {sample_rate_hz} Hz: the controller period must be a whole \
-                     multiple of dt = {dt} s"
+                    "sample_rate_hz = {sample_rate_hz} Hz: {e}"
                 )));
             }
             let prediction = match rms_prediction {

@@ -207,6 +207,9 @@ pub struct Config<const ROADS: usize, const BANDS: usize> {
     limiter: RateLimiter,
 }
 
+/// The sample rates [Hz] a [`Config`] accepts: `[1, 1e6]`.
+pub const SAMPLE_RATE_RANGE_HZ: (f32, f32) = (1.0, 1.0e6);
+
 impl<const ROADS: usize, const BANDS: usize> Config<ROADS, BANDS> {
     /// Checks `settings` and derives the filters.
     ///
@@ -214,7 +217,8 @@ impl<const ROADS: usize, const BANDS: usize> Config<ROADS, BANDS> {
     /// A [`ConfigError`] naming the first offending field.
     pub fn new(settings: &Settings<ROADS, BANDS>) -> Result<Self, ConfigError> {
         let s = settings;
-        let fs = check_range("sample_rate_hz", s.sample_rate_hz, 1.0, 1.0e6)?;
+        let (lo, hi) = SAMPLE_RATE_RANGE_HZ;
+        let fs = check_range("sample_rate_hz", s.sample_rate_hz, lo, hi)?;
         s.schedule.validate()?;
         let d = &s.damper;
         let damper = DefaultDamperMap::new(*d.velocities(), *d.currents(), *d.forces())?;

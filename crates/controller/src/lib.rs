@@ -50,7 +50,8 @@ mod serde_array;
 mod table_export;
 
 pub use controller::{
-    Config, Flags, Measurement, Output, RelVelocitySource, Settings, State, step,
+    Config, Flags, Measurement, Output, RelVelocitySource, SAMPLE_RATE_RANGE_HZ, Settings, State,
+    step,
 };
 pub use damper::{
     DAMPER_CURRENTS, DAMPER_VELOCITIES, DamperMap, DefaultDamperMap, ForceCurve, MrDamperModel,

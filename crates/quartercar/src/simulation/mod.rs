@@ -24,5 +24,5 @@ pub use profile::{Harmonic, RoadProfile, RoadSegment};
 pub use road_generator::RoadGenerator;
 pub use run::{
     ForceSampling, MAX_RECORDED, MAX_STEPS, SimState, SimulationOptions, SimulationResult, Trace,
-    simulate,
+    hold_steps, simulate,
 };

@@ -152,6 +152,22 @@ fn outputs(car: &QuarterCar, s: &CarState, zr: f64, u: f64) -> [f64; 6] {
     ]
 }
 
+/// The number of integration steps of length `dt` [s] in one period of a controller sampling at
+/// `rate_hz` [Hz].
+///
+/// # Errors
+/// [`SimulationError::NonPositive`] for a `rate_hz` or `dt` that is not positive and finite,
+/// [`SimulationError::IncommensurateRate`] if the period is not a whole number (>= 1) of steps.
+pub fn hold_steps(rate_hz: f64, dt: f64) -> Result<usize, SimulationError> {
+    let dt = positive("dt", dt)?;
+    let ratio = 1.0 / (positive("sampling.rate_hz", rate_hz)? * dt);
+    let n = ratio.round();
+    if n < 1.0 || (ratio - n).abs() > 1e-6 * n {
+        return Err(SimulationError::IncommensurateRate { rate_hz, dt });
+    }
+    Ok(n as usize)
+}
+
 /// Most integration steps one run may take: `1e9` (about 140 h of road at the default 0.5 ms).
 pub const MAX_STEPS: usize = 1_000_000_000;
 
@@ -180,14 +196,7 @@ pub fn simulate<L: ForceLaw>(
         (positive("batch_duration", options.batch_duration)? / dt).round().max(1.0) as usize;
     let hold_steps = match options.sampling {
         ForceSampling::Continuous => None,
-        ForceSampling::SampleAndHold { rate_hz } => {
-            let ratio = 1.0 / (positive("sampling.rate_hz", rate_hz)? * dt);
-            let n = ratio.round();
-            if n < 1.0 || (ratio - n).abs() > 1e-6 * n {
-                return Err(SimulationError::IncommensurateRate { rate_hz, dt });
-            }
-            Some(n as usize)
-        }
+        ForceSampling::SampleAndHold { rate_hz } => Some(hold_steps(rate_hz, dt)?),
     };
     let steps_f = (profile.duration() / dt).round();
     if steps_f > MAX_STEPS as f64 {
