@@ -26,7 +26,7 @@ const PWM_DUTY: *mut u32 = 0x4001_0010 as *mut u32;
 const STATUS: *mut u32 = 0x4001_0014 as *mut u32;
 
 const _: () = assert!(core::mem::size_of::<State<4>>() <= 512);
-const _: () = assert!(core::mem::size_of::<Config<3, 4>>() <= 4096);
+const _: () = assert!(core::mem::size_of::<Config<3, 4>>() <= 6144);
 
 /// The schedule embedded by the exporter (`Schedule::to_rust_source`).
 const SCHEDULE: PaperSchedule = tables::SCHEDULE;
@@ -42,7 +42,8 @@ fn panic(_: &PanicInfo) -> ! {
 /// The reset handler: configuration, then the control loop.
 #[unsafe(no_mangle)]
 pub extern "C" fn Reset() -> ! {
-    let settings = Settings::new(SCHEDULE, tables::KALMAN, tables::ROAD_RMS);
+    let settings =
+        Settings::new(SCHEDULE, tables::KALMAN, tables::ROAD_RMS).with_inertial(tables::INERTIAL);
     let Ok(config) = Config::new(&settings) else {
         // an invalid embedded design: signal it and stop (a real product would use the damper's
         // fail-safe current in hardware)

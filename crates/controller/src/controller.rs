@@ -5,8 +5,10 @@
 //! 1. screen the sample ([`crate::fail_safe`]); in the fallback, command the fixed current;
 //! 2. estimate the relative and body velocities (steady-state Kalman filter, corrected with this
 //!    sample; the filtered differentiator is the alternative relative-velocity source, see
-//!    [`RelVelocitySource`]; with a body accelerometer, the body velocity is its integral fused
-//!    with the Kalman estimate below `accel_crossover_hz`, [`crate::estimator::AccelFusion`]), the road class (windowed RMS against the model's prediction) and
+//!    [`RelVelocitySource`]; with a body accelerometer, the body velocity comes from the inertial
+//!    filter, [`crate::estimator::InertialTable`], or from the complementary fusion below
+//!    `accel_crossover_hz`, [`crate::estimator::AccelFusion`], see [`AccelEstimator`]), the road
+//!    class (windowed RMS against the model's prediction) and
 //!    the excitation band (filter-bank energies of the relative velocity);
 //! 3. look up `(c1, c2)` for `(class, band)` in the schedule and rate-limit the change;
 //! 4. the semi-active force: eq. (6) with `c_min`, then eq. (7) limits from the damper map;
@@ -20,8 +22,8 @@ use crate::damper::DefaultDamperMap;
 use crate::error::{ConfigError, check_positive, check_range};
 use crate::estimator::{
     AccelFusion, AccelFusionState, BandDetector, BandDetectorState, Differentiator,
-    DifferentiatorState, KalmanState, KalmanTable, RateLimiter, RateLimiterState, RoadClassifier,
-    RoadClassifierState, RoadRmsTable,
+    DifferentiatorState, InertialState, InertialTable, KalmanState, KalmanTable, RateLimiter,
+    RateLimiterState, RoadClassifier, RoadClassifierState, RoadRmsTable,
 };
 use crate::fail_safe::{FailSafeState, SensorLimits, fault};
 use crate::force_law::{ClipLaw, clipped_force_on, semi_active_force_on};
@@ -121,6 +123,21 @@ pub enum AccelReference {
     Kalman,
 }
 
+/// How the body velocity is estimated when a [`Measurement`] carries `body_accel`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum AccelEstimator {
+    /// The complementary filter: the integrated acceleration above `accel_crossover_hz`, the
+    /// [`AccelReference`] below ([`crate::estimator::AccelFusion`]; the default of
+    /// [`Settings::new`], which has no inertial table).
+    #[default]
+    Complementary,
+    /// The inertial Kalman filter on the accelerometer and the relative displacement, with a
+    /// bias state ([`crate::estimator::InertialTable`]; needs [`Settings::inertial`], set with
+    /// [`Settings::with_inertial`]; the offline design's default).
+    Inertial,
+}
+
 /// Which estimate of the relative velocity `zs' - zu'` the force law, the damper inverse and the
 /// band detector use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -166,8 +183,16 @@ pub struct Settings<const ROADS: usize, const BANDS: usize> {
     pub accel_damping: f32,
     /// The fusion's low-frequency reference (default [`AccelReference::Zero`]).
     pub accel_reference: AccelReference,
+    /// The body-velocity estimator with an accelerometer (default
+    /// [`AccelEstimator::Complementary`]; [`Settings::with_inertial`] selects the inertial one).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub accel_estimator: AccelEstimator,
     /// Kalman filter tabulated over speed.
     pub kalman: KalmanTable,
+    /// The inertial filter tabulated over speed (default [`InertialTable::UNSET`]; checked only
+    /// when [`Settings::accel_estimator`] is [`AccelEstimator::Inertial`]).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub inertial: InertialTable,
     /// Predicted RMS of the relative displacement per class and speed.
     pub road_rms: RoadRmsTable<ROADS>,
     /// Time constant of the RMS window `s` (default 2).
@@ -216,7 +241,9 @@ impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
             accel_crossover_hz: 0.1,
             accel_damping: 0.5,
             accel_reference: AccelReference::Zero,
+            accel_estimator: AccelEstimator::Complementary,
             kalman,
+            inertial: InertialTable::UNSET,
             road_rms,
             road_window_s: 2.0,
             road_mean_window_s: 20.0,
@@ -230,6 +257,15 @@ impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
             damping_rate: 20_000.0,
             limits: SensorLimits::for_vehicle(schedule.vehicle.rattle_space, sample_rate_hz),
         }
+    }
+
+    /// These settings with the inertial filter `inertial`, selected as the body-velocity
+    /// estimator ([`AccelEstimator::Inertial`]).
+    #[must_use]
+    pub const fn with_inertial(mut self, inertial: InertialTable) -> Self {
+        self.inertial = inertial;
+        self.accel_estimator = AccelEstimator::Inertial;
+        self
     }
 }
 
@@ -278,6 +314,9 @@ impl<const ROADS: usize, const BANDS: usize> Config<ROADS, BANDS> {
         let d = &s.damper;
         let damper = DefaultDamperMap::new(*d.velocities(), *d.currents(), *d.forces())?;
         s.kalman.validate()?;
+        if s.accel_estimator == AccelEstimator::Inertial {
+            s.inertial.validate()?;
+        }
         check_range("c_min", s.c_min, 0.0, MAX_DAMPING)?;
         s.limits.validate((damper.min_current(), damper.max_current()))?;
         check_positive("driver.supply_voltage", s.driver.max_current())?;
@@ -330,6 +369,7 @@ pub struct State<const BANDS: usize> {
     c1: RateLimiterState,
     c2: RateLimiterState,
     accel: AccelFusionState,
+    inertial: InertialState,
     last_rel_velocity: f32,
 }
 
@@ -345,6 +385,11 @@ impl<const BANDS: usize> State<BANDS> {
     /// The Kalman filter's state estimate `[zs, zs', zu, zu', zr]`.
     pub const fn kalman_estimate(&self) -> &[f32; 5] {
         self.kalman.estimate()
+    }
+    /// The inertial filter's estimate `[zs, zs', zu, zu', zr, b]` (used with
+    /// [`AccelEstimator::Inertial`] and an accelerometer).
+    pub const fn inertial_estimate(&self) -> &[f32; 6] {
+        self.inertial.estimate()
     }
     /// The road classifier's windowed RMS of the relative displacement `m`.
     pub fn road_rms(&self) -> f32 {
@@ -381,21 +426,23 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
         state.differentiator.reset();
         state.kalman.reset();
         state.accel.reset();
+        state.inertial.reset();
         state.band.reset_filters();
     } else {
         let x = m.rel_displacement;
         let v = m.speed;
         let node = s.kalman.node(v);
         KalmanTable::correct(node, &mut state.kalman, x);
-        let v_body = match m.body_accel {
-            Some(a) => {
+        let v_body = match (m.body_accel, s.accel_estimator) {
+            (Some(a), AccelEstimator::Inertial) => s.inertial.update(&mut state.inertial, v, a, x),
+            (Some(a), AccelEstimator::Complementary) => {
                 let reference = match s.accel_reference {
                     AccelReference::Kalman => state.kalman.body_velocity(),
                     AccelReference::Zero => 0.0,
                 };
                 config.accel.update(&mut state.accel, a, reference)
             }
-            None => state.kalman.body_velocity(),
+            (None, _) => state.kalman.body_velocity(),
         };
         let v_rel = match s.rel_velocity_source {
             RelVelocitySource::Kalman => state.kalman.relative_velocity(),

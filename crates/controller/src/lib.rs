@@ -50,14 +50,17 @@ mod serde_array;
 mod table_export;
 
 pub use controller::{
-    AccelReference, Config, Flags, Measurement, Output, RelVelocitySource, SAMPLE_RATE_RANGE_HZ,
-    Settings, State, default_band_weights, step,
+    AccelEstimator, AccelReference, Config, Flags, Measurement, Output, RelVelocitySource,
+    SAMPLE_RATE_RANGE_HZ, Settings, State, default_band_weights, step,
 };
 pub use damper::{
     DAMPER_CURRENTS, DAMPER_VELOCITIES, DamperMap, DefaultDamperMap, ForceCurve, MrDamperModel,
 };
 pub use error::ConfigError;
-pub use estimator::{KALMAN_NODES, KalmanNode, KalmanTable, RMS_SPEED_NODES, RoadRmsTable};
+pub use estimator::{
+    INERTIAL_NODES, INERTIAL_STAGES, InertialNode, InertialTable, KALMAN_NODES, KalmanNode,
+    KalmanTable, RMS_SPEED_NODES, RoadRmsTable,
+};
 pub use fail_safe::SensorLimits;
 pub use force_law::{
     ClipLaw, ForceCommand, clipped_force_on, semi_active_demand, semi_active_force,

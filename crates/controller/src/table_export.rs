@@ -1,4 +1,5 @@
-//! Export of the controller's offline-designed tables ([`KalmanTable`], [`RoadRmsTable`]) as Rust
+//! Export of the controller's offline-designed tables ([`KalmanTable`], [`InertialTable`],
+//! [`RoadRmsTable`]) as Rust
 //! `const` source, so that firmware can embed a whole design (host only: needs `std`).
 //!
 //! Floats use Rust's shortest round-trip formatting: the embedded value equals the designed one
@@ -8,7 +9,7 @@ use std::fmt::Write as _;
 use std::string::String;
 
 use crate::error::ConfigError;
-use crate::estimator::{KalmanTable, RoadRmsTable};
+use crate::estimator::{InertialTable, KalmanTable, RoadRmsTable};
 use crate::schedule_export::{check_identifier, check_path};
 
 /// `x` as a Rust `f32` literal.
@@ -50,6 +51,49 @@ impl KalmanTable {
             s.push_str("            ],\n");
             let _ = writeln!(s, "            bd: {},", row(&n.bd));
             let _ = writeln!(s, "            gain: {},", row(&n.gain));
+            s.push_str("        },\n");
+        }
+        s.push_str("    ],\n};\n");
+        Ok(s)
+    }
+}
+
+impl InertialTable {
+    /// Rust source defining `pub const <const_name>: <crate_path>::InertialTable`.
+    ///
+    /// # Errors
+    /// The table's [`InertialTable::validate`] error, or [`ConfigError::OutOfRange`] naming
+    /// `const_name` or `crate_path` if they are not identifiers.
+    pub fn to_rust_source(
+        &self,
+        const_name: &str,
+        crate_path: &str,
+    ) -> Result<String, ConfigError> {
+        self.validate()?;
+        check_identifier("const_name", const_name)?;
+        check_path(crate_path)?;
+        let p = crate_path;
+        let mut s = String::new();
+        let _ = writeln!(s, "/// Inertial body-velocity filter tabulated over speed (generated).");
+        let _ = writeln!(s, "pub const {const_name}: {p}::InertialTable = {p}::InertialTable {{");
+        let _ = writeln!(s, "    speeds: {},", row(&self.speeds));
+        let _ = writeln!(s, "    prime_samples: {}_u32,", self.prime_samples);
+        let stages: Vec<String> = self.stage_samples.iter().map(|n| format!("{n}_u32")).collect();
+        let _ = writeln!(s, "    stage_samples: [{}],", stages.join(", "));
+        s.push_str("    nodes: [\n");
+        for n in &self.nodes {
+            let _ = writeln!(s, "        {p}::InertialNode {{");
+            s.push_str("            ad: [\n");
+            for r in &n.ad {
+                let _ = writeln!(s, "                {},", row(r));
+            }
+            s.push_str("            ],\n");
+            let _ = writeln!(s, "            bd: {},", row(&n.bd));
+            s.push_str("            gains: [\n");
+            for g in &n.gains {
+                let _ = writeln!(s, "                {},", row(g));
+            }
+            s.push_str("            ],\n");
             s.push_str("        },\n");
         }
         s.push_str("    ],\n};\n");

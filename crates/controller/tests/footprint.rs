@@ -6,7 +6,7 @@
 use core::mem::size_of;
 
 use semiactive_controller::{
-    Config, DefaultDamperMap, KalmanTable, PaperSchedule, Settings, State,
+    Config, DefaultDamperMap, InertialTable, KalmanTable, PaperSchedule, Settings, State,
 };
 
 #[test]
@@ -17,11 +17,14 @@ fn footprint() {
         ("Settings<3, 4> (construction only)", size_of::<Settings<3, 4>>()),
         ("PaperSchedule", size_of::<PaperSchedule>()),
         ("KalmanTable", size_of::<KalmanTable>()),
+        ("InertialTable", size_of::<InertialTable>()),
         ("DefaultDamperMap", size_of::<DefaultDamperMap>()),
     ];
     for (name, bytes) in sizes {
         println!("size_of {name}: {bytes} bytes");
     }
     assert!(size_of::<State<4>>() <= 512);
-    assert!(size_of::<Config<3, 4>>() <= 4096);
+    // 4.3 kB since the inertial filter's table (8 speeds x 3 gains, 1.96 kB) joined the Kalman
+    // one: one configuration serves every wheel, and it can live in flash
+    assert!(size_of::<Config<3, 4>>() <= 6144);
 }

@@ -49,6 +49,9 @@ fn main() {
         if a == "ref=kalman" {
             opts.accel_reference = Some(semiactive_controller::AccelReference::Kalman);
         }
+        if a == "complementary" {
+            opts.accel_estimator = Some(semiactive_controller::AccelEstimator::Complementary);
+        }
         if a == "nobase" {
             opts.baselines = false;
         }

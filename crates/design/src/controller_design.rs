@@ -5,6 +5,9 @@
 //! - [`kalman_table`]: the steady-state Kalman filter of the body velocity
 //!   ([`semiactive_quartercar::observer::design_kalman`]) at [`KALMAN_NODES`] speeds, on a
 //!   nominal road;
+//! - [`inertial_table`]: the inertial filter of the body velocity from the accelerometer and the
+//!   relative displacement, with a bias state
+//!   ([`semiactive_quartercar::observer::design_inertial`]), at the same speeds and road;
 //! - [`road_rms_table`]: the RMS of the relative displacement the model predicts for each road
 //!   class at [`RMS_SPEED_NODES`] speeds, either from the linear system's stationary covariance
 //!   ([`RmsPrediction::Linear`], instantaneous, but it ignores the semi-active clipping) or from a
@@ -18,12 +21,14 @@
 //! It also provides the force laws that put the controller or an ideal semi-active damper into
 //! the quarter-car simulation: [`ControllerLaw`], [`IdealSemiActive`], [`PassiveDamper`].
 
-use semiactive_controller::estimator::{KALMAN_NODES, RMS_SPEED_NODES};
+use semiactive_controller::estimator::{INERTIAL_STAGES, KALMAN_NODES, RMS_SPEED_NODES};
 use semiactive_controller::{
-    Config, ConfigError, DefaultDamperMap, KalmanNode, KalmanTable, Measurement, Output,
-    RoadRmsTable, Schedule, Settings, State, semi_active_force,
+    Config, ConfigError, DefaultDamperMap, InertialNode, InertialTable, KalmanNode, KalmanTable,
+    Measurement, Output, RoadRmsTable, Schedule, Settings, State, semi_active_force,
 };
-use semiactive_quartercar::observer::{KalmanNoise, RiccatiStatus, design_kalman};
+use semiactive_quartercar::observer::{
+    InertialNoise, KalmanNoise, RiccatiStatus, design_inertial, design_kalman,
+};
 use semiactive_quartercar::simulation::{
     ForceLaw, ForceSampling, RoadProfile, SimState, SimulationError, SimulationOptions, simulate,
 };
@@ -104,6 +109,15 @@ pub struct DesignOptions {
     pub kalman_road: Option<Road>,
     /// Noise levels of the Kalman design.
     pub kalman_noise: KalmanNoise,
+    /// Noise levels of the inertial filter's design (the body accelerometer's noise and bias
+    /// drift); its table is designed at `kalman_speeds` on the same nominal road.
+    pub inertial_noise: InertialNoise,
+    /// The inertial filter's bias-acquisition stages after power-on (default: bias drift 1e-2
+    /// for 2 s, then 1e-3 for 6 s, then `inertial_noise.bias_drift`).
+    pub inertial_acquisition: [AcquisitionStage; INERTIAL_STAGES - 1],
+    /// The window after power-on over which the inertial filter primes its bias with the mean
+    /// reading `s`, in `[0, 60]` (default 2; the acquisition stages follow it).
+    pub inertial_prime_s: f64,
     /// Speeds of the predicted-RMS table `m/s`.
     pub rms_speeds: [f64; RMS_SPEED_NODES],
     /// How the RMS table is predicted.
@@ -122,12 +136,28 @@ impl Default for DesignOptions {
             kalman_speeds: speeds,
             kalman_road: None,
             kalman_noise: KalmanNoise::default(),
+            inertial_noise: InertialNoise::default(),
+            inertial_acquisition: [
+                AcquisitionStage { bias_drift: 1.0e-2, duration_s: 2.0 },
+                AcquisitionStage { bias_drift: 1.0e-3, duration_s: 6.0 },
+            ],
+            inertial_prime_s: 2.0,
             rms_speeds: speeds,
             rms_prediction: RmsPrediction::SemiActive { duration_s: 120.0, seed: 2024 },
             damper: DefaultDamperMap::mr_default(),
             c_min: 0.0,
         }
     }
+}
+
+/// One stage of the inertial filter's bias acquisition: the gain designed for a faster bias
+/// drift, used for a while after power-on (`semiactive_controller::estimator::InertialTable`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AcquisitionStage {
+    /// Random-walk intensity of the bias the stage's gain is designed for `m/s^2/sqrt(s)`.
+    pub bias_drift: f64,
+    /// How long the stage lasts `s`, in `[0, 3600]`.
+    pub duration_s: f64,
 }
 
 fn check_speeds(field: &'static str, speeds: &[f64]) -> Result<(), DesignError> {
@@ -179,6 +209,62 @@ pub fn kalman_table(
         }
     }
     Ok(KalmanTable { speeds: speeds.map(|v| v as f32), nodes })
+}
+
+/// The inertial filter of `car` on the nominal `road` (accelerometer as input, relative
+/// displacement as measurement, bias state), tabulated at `speeds` `m/s` for `sample_rate_hz`,
+/// with the bias primed over `prime_s` `s` and the acquisition stages `acquisition` before the
+/// steady-state gain of `noise`.
+///
+/// # Errors
+/// As [`kalman_table`] (the speeds are named `kalman_speeds`, as the design shares them);
+/// [`DesignError::Option`] naming `inertial_acquisition` for a stage duration outside
+/// `[0, 3600]` s, or `inertial_prime_s` outside `[0, 60]` s.
+pub fn inertial_table(
+    car: &QuarterCar,
+    road: &Road,
+    sample_rate_hz: f64,
+    speeds: &[f64; KALMAN_NODES],
+    noise: &InertialNoise,
+    acquisition: &[AcquisitionStage; INERTIAL_STAGES - 1],
+    prime_s: f64,
+) -> Result<InertialTable, DesignError> {
+    check_speeds("kalman_speeds", speeds)?;
+    if !(prime_s.is_finite() && (0.0..=60.0).contains(&prime_s)) {
+        return Err(DesignError::Option { field: "inertial_prime_s" });
+    }
+    let prime_samples = (prime_s * sample_rate_hz).round().min(f64::from(u32::MAX)) as u32;
+    let mut stage_samples = [0_u32; INERTIAL_STAGES - 1];
+    // the stages follow the priming window
+    let mut elapsed = prime_s;
+    for (end, stage) in stage_samples.iter_mut().zip(acquisition.iter()) {
+        if !(stage.duration_s.is_finite() && (0.0..=3600.0).contains(&stage.duration_s)) {
+            return Err(DesignError::Option { field: "inertial_acquisition" });
+        }
+        elapsed += stage.duration_s;
+        // at most 7200 s at 1e6 Hz: within u32
+        *end = (elapsed * sample_rate_hz).round().min(f64::from(u32::MAX)) as u32;
+    }
+    let mut nodes = [InertialNode::default(); KALMAN_NODES];
+    for (node, &v) in nodes.iter_mut().zip(speeds.iter()) {
+        let drifts = acquisition.iter().map(|a| a.bias_drift).chain([noise.bias_drift]);
+        for (k, drift) in drifts.enumerate() {
+            let stage_noise = InertialNoise { bias_drift: drift, ..*noise };
+            let d = design_inertial(car, road, v, sample_rate_hz, &stage_noise)?;
+            if d.status != RiccatiStatus::Converged {
+                return Err(DesignError::KalmanNotConverged { speed: v, status: d.status });
+            }
+            // Ad and Bd do not depend on the noise: any stage's will do
+            for i in 0..6 {
+                for j in 0..6 {
+                    node.ad[i][j] = d.ad[(i, j)] as f32;
+                }
+                node.bd[i] = d.bd[i] as f32;
+                node.gains[k][i] = d.gain[i] as f32;
+            }
+        }
+    }
+    Ok(InertialTable { speeds: speeds.map(|v| v as f32), prime_samples, stage_samples, nodes })
 }
 
 /// The ideal semi-active damper in the simulation: eq. (6) with the true velocities, then eq.
@@ -304,6 +390,15 @@ pub fn design_settings<const R: usize, const B: usize>(
         &options.kalman_speeds,
         &options.kalman_noise,
     )?;
+    let inertial = inertial_table(
+        car,
+        &nominal,
+        options.sample_rate_hz,
+        &options.kalman_speeds,
+        &options.inertial_noise,
+        &options.inertial_acquisition,
+        options.inertial_prime_s,
+    )?;
     let rms = road_rms_table(
         car,
         schedule,
@@ -313,7 +408,7 @@ pub fn design_settings<const R: usize, const B: usize>(
         options.c_min,
         options.sample_rate_hz,
     )?;
-    let mut settings = Settings::new(*schedule, kalman, rms);
+    let mut settings = Settings::new(*schedule, kalman, rms).with_inertial(inertial);
     settings.sample_rate_hz = options.sample_rate_hz as f32;
     settings.damper = options.damper;
     settings.c_min = options.c_min as f32;

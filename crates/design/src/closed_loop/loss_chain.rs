@@ -20,7 +20,7 @@
 //! ([`PassiveCurve::equal_road_holding`]).
 
 use semiactive_controller::estimator::AccelFusion;
-use semiactive_controller::{AccelReference, ClipLaw, Config, Schedule};
+use semiactive_controller::{AccelEstimator, AccelReference, ClipLaw, Config, Schedule};
 use semiactive_quartercar::QuarterCar;
 use semiactive_quartercar::simulation::{
     ForceSampling, RoadProfile, SimulationOptions, SimulationResult, hold_steps,
@@ -74,6 +74,9 @@ pub struct LossChainOptions {
     pub weighted_band_weights: [f32; 4],
     /// The fusion's reference; `None`: the controller's default.
     pub accel_reference: Option<AccelReference>,
+    /// The body-velocity estimator with the accelerometer; `None`: the design's default (the
+    /// inertial filter).
+    pub accel_estimator: Option<AccelEstimator>,
     /// Weights of the band detector's energies (one per band); `None`: the controller's default.
     pub band_weights: Option<[f32; 4]>,
 }
@@ -95,6 +98,7 @@ impl Default for LossChainOptions {
             baselines: true,
             accel_crossover_hz: None,
             accel_reference: None,
+            accel_estimator: None,
             accel_damping: None,
             weighted_band_weights: [1.0, 1.0, 1.0, 3.0],
             band_weights: None,
@@ -242,6 +246,9 @@ pub fn product_config<const R: usize, const B: usize>(
     if let Some(r) = o.accel_reference {
         settings.accel_reference = r;
     }
+    if let Some(e) = o.accel_estimator {
+        settings.accel_estimator = e;
+    }
     if let Some(w) = o.band_weights {
         for (dst, src) in settings.band_weights.iter_mut().zip(w.iter()) {
             *dst = *src;
@@ -255,7 +262,11 @@ pub fn product_estimator<const R: usize, const B: usize>(config: &Config<R, B>) 
     let s = config.settings();
     let fusion = AccelFusion::new(s.accel_crossover_hz, s.accel_damping, s.sample_rate_hz)
         .unwrap_or_default();
-    Estimator::new(s.kalman, fusion, s.accel_reference)
+    let e = Estimator::new(s.kalman, fusion, s.accel_reference);
+    match s.accel_estimator {
+        AccelEstimator::Inertial => e.with_inertial(s.inertial),
+        AccelEstimator::Complementary => e,
+    }
 }
 
 /// Runs the loss chain of `schedule` on `car` over `profile`, with `damper` and `sensors`.

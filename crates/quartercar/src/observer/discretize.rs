@@ -11,38 +11,49 @@
 //! `Qd = F22^T F12` (C. F. Van Loan, "Computing integrals involving the matrix exponential",
 //! IEEE Trans. Automatic Control 23 (1978) 395-404).
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, SMatrix, SVector};
 
 use crate::state_space::{Matrix5, Vector5};
 
-/// A discretised model.
+/// A discretised model of `N` states (the car with its road filter: 5; with an accelerometer
+/// bias: 6).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Discretized {
+pub struct Discretized<const N: usize = 5> {
     /// State transition `Ad`.
-    pub ad: Matrix5,
-    /// Force input `Bd`.
-    pub bd: Vector5,
+    pub ad: SMatrix<f64, N, N>,
+    /// Input column `Bd` (the force, or the measured acceleration).
+    pub bd: SVector<f64, N>,
     /// Process-noise covariance `Qd` of one period.
-    pub qd: Matrix5,
+    pub qd: SMatrix<f64, N, N>,
 }
 
 /// Discretises `(A, Bu)` with zero-order hold and the noise `W = Bw Qc Bw^T` (the continuous
 /// noise intensity, 5 x 5, symmetric positive semi-definite) at the period `dt` `s`.
 pub fn discretize(a: &Matrix5, bu: &Vector5, w: &Matrix5, dt: f64) -> Discretized {
-    let mut aug = DMatrix::<f64>::zeros(6, 6);
-    aug.view_mut((0, 0), (5, 5)).copy_from(&(a * dt));
-    aug.view_mut((0, 5), (5, 1)).copy_from(&(bu * dt));
-    let e = aug.exp();
-    let ad = Matrix5::from_fn(|i, j| e[(i, j)]);
-    let bd = Vector5::from_fn(|i, _| e[(i, 5)]);
+    discretize_n(a, bu, w, dt)
+}
 
-    let mut vl = DMatrix::<f64>::zeros(10, 10);
-    vl.view_mut((0, 0), (5, 5)).copy_from(&(-a * dt));
-    vl.view_mut((0, 5), (5, 5)).copy_from(&(w * dt));
-    vl.view_mut((5, 5), (5, 5)).copy_from(&(a.transpose() * dt));
+/// [`discretize`] for any number of states `N`.
+pub fn discretize_n<const N: usize>(
+    a: &SMatrix<f64, N, N>,
+    bu: &SVector<f64, N>,
+    w: &SMatrix<f64, N, N>,
+    dt: f64,
+) -> Discretized<N> {
+    let mut aug = DMatrix::<f64>::zeros(N + 1, N + 1);
+    aug.view_mut((0, 0), (N, N)).copy_from(&(a * dt));
+    aug.view_mut((0, N), (N, 1)).copy_from(&(bu * dt));
+    let e = aug.exp();
+    let ad = SMatrix::<f64, N, N>::from_fn(|i, j| e[(i, j)]);
+    let bd = SVector::<f64, N>::from_fn(|i, _| e[(i, N)]);
+
+    let mut vl = DMatrix::<f64>::zeros(2 * N, 2 * N);
+    vl.view_mut((0, 0), (N, N)).copy_from(&(-a * dt));
+    vl.view_mut((0, N), (N, N)).copy_from(&(w * dt));
+    vl.view_mut((N, N), (N, N)).copy_from(&(a.transpose() * dt));
     let f = vl.exp();
-    let f12 = Matrix5::from_fn(|i, j| f[(i, j + 5)]);
-    let f22 = Matrix5::from_fn(|i, j| f[(i + 5, j + 5)]);
+    let f12 = SMatrix::<f64, N, N>::from_fn(|i, j| f[(i, j + N)]);
+    let f22 = SMatrix::<f64, N, N>::from_fn(|i, j| f[(i + N, j + N)]);
     let qd = f22.transpose() * f12;
     Discretized { ad, bd, qd: 0.5 * (qd + qd.transpose()) }
 }

@@ -5,15 +5,19 @@
 //!   `docs/model.md` §2.4, the damper force as an input);
 //! - [`discretize`]: zero-order-hold discretisation and Van Loan's process-noise integral;
 //! - `riccati`: the discrete algebraic Riccati equation by the structured doubling algorithm;
-//! - `kalman`: the filter design the controller's `KalmanTable` is filled from.
+//! - `kalman`: the filter design the controller's `KalmanTable` is filled from;
+//! - `inertial`: the filter that takes the body accelerometer as its input (with a bias state),
+//!   the controller's `InertialTable`.
 //!
 //! Bad input is a [`crate::ModelError`] naming the field. The stationary covariances of the
 //! linear system are [`crate::state_space::lyapunov_covariance`].
 
 mod discretize;
+mod inertial;
 mod kalman;
 mod riccati;
 
-pub use discretize::{Discretized, discretize};
+pub use discretize::{Discretized, discretize, discretize_n};
+pub use inertial::{InertialDesign, InertialNoise, Matrix6, Vector6, design_inertial};
 pub use kalman::{KalmanDesign, KalmanNoise, design_kalman};
-pub use riccati::{RiccatiSolution, RiccatiStatus, solve_filter_dare};
+pub use riccati::{RiccatiSolution, RiccatiStatus, solve_filter_dare, solve_filter_dare_n};

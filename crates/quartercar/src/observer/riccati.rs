@@ -17,7 +17,7 @@
 //! Riccati equations", Linear Algebra Appl. 396 (2005) 55-80, and its discrete-time form).
 //! `P` is the a-priori (one-step prediction) error covariance.
 
-use nalgebra::RowSVector;
+use nalgebra::{RowSVector, SMatrix};
 
 use crate::state_space::Matrix5;
 
@@ -37,9 +37,9 @@ pub enum RiccatiStatus {
 
 /// The DARE's solution and how it was obtained.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RiccatiSolution {
+pub struct RiccatiSolution<const N: usize = 5> {
     /// A-priori error covariance `P`.
-    pub p: Matrix5,
+    pub p: SMatrix<f64, N, N>,
     /// Outcome of the iteration.
     pub status: RiccatiStatus,
     /// Doubling steps taken.
@@ -49,7 +49,13 @@ pub struct RiccatiSolution {
 }
 
 /// The right-hand side of the DARE at `p`.
-fn dare_map(ad: &Matrix5, c: &RowSVector<f64, 5>, qd: &Matrix5, r: f64, p: &Matrix5) -> Matrix5 {
+fn dare_map<const N: usize>(
+    ad: &SMatrix<f64, N, N>,
+    c: &RowSVector<f64, N>,
+    qd: &SMatrix<f64, N, N>,
+    r: f64,
+    p: &SMatrix<f64, N, N>,
+) -> SMatrix<f64, N, N> {
     let pc = p * c.transpose();
     let s = (c * pc)[(0, 0)] + r;
     let apc = ad * pc;
@@ -64,7 +70,17 @@ pub fn solve_filter_dare(
     qd: &Matrix5,
     r: f64,
 ) -> RiccatiSolution {
-    let eye = Matrix5::identity();
+    solve_filter_dare_n(ad, c, qd, r)
+}
+
+/// [`solve_filter_dare`] for any number of states `N`.
+pub fn solve_filter_dare_n<const N: usize>(
+    ad: &SMatrix<f64, N, N>,
+    c: &RowSVector<f64, N>,
+    qd: &SMatrix<f64, N, N>,
+    r: f64,
+) -> RiccatiSolution<N> {
+    let eye = SMatrix::<f64, N, N>::identity();
     let mut a = ad.transpose();
     let mut g = c.transpose() * c / r;
     let mut h = *qd;
