@@ -9,7 +9,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use semiactive::controller::{
-    DefaultDamperMap, Measurement, PaperSchedule, State, semi_active_force,
+    AccelEstimator, Config, DefaultDamperMap, Measurement, PaperSchedule, State, semi_active_force,
 };
 use semiactive::design::controller_design::{DesignOptions, RmsPrediction, design_config};
 use semiactive::quartercar::QuarterCar;
@@ -52,7 +52,8 @@ fn bench(c: &mut Criterion) {
     });
     assert!(!state.fail_safe(), "the benchmark must time the normal path");
 
-    // the same stream with a body accelerometer: the complementary fusion runs every step
+    // the same stream with a body accelerometer: the inertial filter (the design's default) runs
+    // every step
     let with_accel: Vec<Measurement> = stream
         .iter()
         .enumerate()
@@ -73,6 +74,25 @@ fn bench(c: &mut Criterion) {
             k += 1;
             let m = Measurement { timestamp_us: (k as u32).wrapping_mul(1000), ..*m };
             black_box(config.step(&mut state, black_box(&m)))
+        })
+    });
+    assert!(!state.fail_safe(), "the benchmark must time the normal path");
+
+    // ... and with the complementary fusion instead
+    let mut settings = *config.settings();
+    settings.accel_estimator = AccelEstimator::Complementary;
+    let complementary = Config::new(&settings).unwrap();
+    let mut state = State::new();
+    for m in with_accel.iter().take(5000) {
+        complementary.step(&mut state, m);
+    }
+    let mut k = 5000usize;
+    c.bench_function("controller step, body accelerometer, complementary", |b| {
+        b.iter(|| {
+            let m = &with_accel[k & (with_accel.len() - 1)];
+            k += 1;
+            let m = Measurement { timestamp_us: (k as u32).wrapping_mul(1000), ..*m };
+            black_box(complementary.step(&mut state, black_box(&m)))
         })
     });
     assert!(!state.fail_safe(), "the benchmark must time the normal path");

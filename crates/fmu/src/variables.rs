@@ -7,7 +7,7 @@
 //! without one leaves the flag unset, a car whose accelerometer drops out clears it, and the
 //! controller falls back to the relative displacement alone.
 
-use semiactive_controller::{Flags, Measurement, Output, RelVelocitySource};
+use semiactive_controller::{AccelEstimator, Flags, Measurement, Output, RelVelocitySource};
 
 use crate::FmuSettings;
 
@@ -214,7 +214,7 @@ fn flag(o: &Output, bits: u16) -> Value {
 }
 
 /// Every variable of the FMU; the value reference of `VARIABLES[i]` is `i`.
-pub static VARIABLES: [Variable; 31] = [
+pub static VARIABLES: [Variable; 32] = [
     input(
         "rel_displacement",
         "m",
@@ -383,6 +383,33 @@ pub static VARIABLES: [Variable; 31] = [
         "Damping ratio of the accelerometer fusion's error dynamics",
         accel_damping
     ),
+    Variable {
+        name: "accel_estimator",
+        kind: Kind::Integer,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        description: "Body-velocity estimate with the accelerometer: 0 complementary filter (accel_crossover_hz, accel_damping), 1 inertial Kalman filter with bias state (needs the configuration's inertial table)",
+        access: Access::Parameter(
+            |s| {
+                Value::Integer(match s.accel_estimator {
+                    AccelEstimator::Complementary => 0,
+                    AccelEstimator::Inertial => 1,
+                })
+            },
+            |s, v| {
+                s.accel_estimator = match v {
+                    Value::Integer(0) => AccelEstimator::Complementary,
+                    Value::Integer(1) => AccelEstimator::Inertial,
+                    Value::Integer(n) => {
+                        return Err(format!("must be 0 (complementary) or 1 (inertial), got {n}"));
+                    }
+                    _ => return Err("expects an Integer".to_owned()),
+                };
+                Ok(())
+            },
+        ),
+    },
 ];
 
 /// The units of [`VARIABLES`] with their SI base-unit exponents `(kg, m, s, A)`.

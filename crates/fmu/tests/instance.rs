@@ -1,6 +1,8 @@
 //! The FMU instance against the controller it wraps, its parameters, phases and files.
 
-use semiactive_controller::{Config, Measurement, PaperSchedule, RelVelocitySource, State};
+use semiactive_controller::{
+    AccelEstimator, Config, Measurement, PaperSchedule, RelVelocitySource, State,
+};
 use semiactive_design::controller_design::{DesignOptions, RmsPrediction, design_settings};
 use semiactive_fmu::variables::value_reference;
 use semiactive_fmu::{
@@ -127,6 +129,8 @@ fn bad_parameters_are_errors_naming_them() {
 
     let e = i.set(vr("rel_velocity_source"), Value::Integer(7)).unwrap_err();
     assert!(e.message.contains("rel_velocity_source"), "{}", e.message);
+    let e = i.set(vr("accel_estimator"), Value::Integer(2)).unwrap_err();
+    assert!(e.message.contains("accel_estimator"), "{}", e.message);
     let e = i.set(vr("c_min"), Value::Integer(7)).unwrap_err();
     assert!(e.message.contains("c_min"), "{}", e.message);
     assert!(i.set(vr("current"), Value::Real(1.0)).is_err());
@@ -144,6 +148,9 @@ fn parameters_reach_the_controller() {
     i.set(vr("c_min"), Value::Real(900.0)).unwrap();
     assert_eq!(i.settings().rel_velocity_source, RelVelocitySource::Differentiator);
     assert_eq!(i.settings().c_min, 900.0);
+    assert_eq!(i.get(vr("accel_estimator"), Kind::Integer).unwrap(), Value::Integer(1));
+    i.set(vr("accel_estimator"), Value::Integer(0)).unwrap();
+    assert_eq!(i.settings().accel_estimator, AccelEstimator::Complementary);
     i.enter_initialization().unwrap();
     i.exit_initialization().unwrap();
     let e = i.set(vr("c_min"), Value::Real(950.0)).unwrap_err();

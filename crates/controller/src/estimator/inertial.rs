@@ -3,7 +3,7 @@
 //! accelerometer's bias as a state.
 //!
 //! Model (designed offline by `semiactive_quartercar::observer::design_inertial`, see there and
-//! `docs/model.md` §2.6): state `x = [zs, zs', zu, zu', zr, b]`, the sum of the two bodies'
+//! `docs/model.md` §10.5 and §12): state `x = [zs, zs', zu, zu', zr, b]`, the sum of the two bodies'
 //! equations of motion, which holds whatever force the damper gives,
 //!
 //! ```text

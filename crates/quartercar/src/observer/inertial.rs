@@ -1,5 +1,5 @@
 //! The steady-state Kalman filter that takes the body accelerometer as its input: the inertial
-//! estimator of the body velocity (`docs/model.md` §2.6).
+//! estimator of the body velocity (`docs/model.md` §10.5 and §12).
 //!
 //! Adding the two bodies' equations of motion eliminates the suspension (spring, damper and
 //! whatever force the damper really gives): `ms zs'' + mu zu'' = -kt (zu - zr)`. With the body
