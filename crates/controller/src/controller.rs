@@ -211,7 +211,7 @@ pub struct Settings<const ROADS: usize, const BANDS: usize> {
     pub band_hysteresis: f32,
     /// Band minimum dwell `s` (default 0.5).
     pub band_dwell_s: f32,
-    /// Weight of each band's energy (default 1, and 2 for the top band: see
+    /// Weight of each band's energy (default 1, and 3 for the top band: see
     /// [`default_band_weights`]).
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub band_weights: [f32; BANDS],
@@ -269,20 +269,22 @@ impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
     }
 }
 
-/// The default weights of the band detector's energies: 1, and 2 for the top band.
+/// The default weights of the band detector's energies: 1, and 3 for the top band.
 ///
 /// The detector compares the energy of the estimated relative velocity per band; on the paper's
 /// broadband roads that energy sits mostly near the wheel hop and the body mode, split between
 /// the two top bands, while the best single cell of each road (the loss chain's oracle) is the
-/// top band's. Doubling the top band's weight moves the product's choice towards it without
-/// freezing it (on the paper's roads the second band still holds 15-35 % of the time): measured
-/// comfort gain at equal road holding 12.2 / 10.8 / 8.1 % on asphalt / concrete / rough against
-/// 6.4 / 3.6 / -0.3 % unweighted (`docs/closed-loop.md`, 200 s per road). A calibration on those roads, not a
-/// law: a car or a road of other spectra may want other weights.
+/// top band's. Weighting the top band moves the product's choice towards it without freezing it
+/// (a lower band with three times the top band's energy still wins). Measured with the inertial
+/// body-velocity filter, 200 s per drive (`cargo run --release -p semiactive-design --example
+/// loss_chain -- 200 nobase w=1:1:1:W`), comfort gain at equal road holding on asphalt /
+/// concrete / rough / mixed: W = 1: 5.6 / 3.2 / -1.0 / -0.9 %; W = 2: 12.0 / 10.1 / 7.6 / 7.5 %;
+/// W = 3: 14.6 / 14.2 / 12.7 / 12.4 %; W = 4: 14.6 / 14.5 / 13.2 / 12.7 %. A calibration on
+/// those roads, not a law: a car or a road of other spectra may want other weights.
 pub fn default_band_weights<const BANDS: usize>() -> [f32; BANDS] {
     let mut w = [1.0; BANDS];
     if let (true, Some(top)) = (BANDS > 1, w.last_mut()) {
-        *top = 2.0;
+        *top = 3.0;
     }
     w
 }

@@ -7,7 +7,7 @@
 //! `cargo run --release -p semiactive-design --example closed_loop_doc -- [seconds per road] > docs/closed-loop.md`
 //! (default 200 s per road; about two minutes).
 
-use semiactive_controller::{ClipLaw, Config};
+use semiactive_controller::{AccelEstimator, ClipLaw, Config};
 use semiactive_design::closed_loop::{
     Damper, Execution, LossChain, LossChainOptions, PassiveCurve, Policy, PolicyLaw, RunResult,
     SensorSet, Sensors, drive_weights, loss_chain, product_config, product_estimator,
@@ -29,7 +29,7 @@ const LABELS: &[(&str, &str)] = &[
     ("d_damper", "(d) + the damper's map, current range, 15 ms lag, 1 kHz sampling"),
     ("e_estimators", "(e) + estimators from the default sensors"),
     ("f_product", "(f) + road-class and band detection, dwell, rate limits: the product"),
-    ("f_product_weighted", "(f') the product, band detector weighted [1, 1, 1, 3]"),
+    ("f_product_weighted", "(f') the product, band detector weighted [1, 1, 1, 4]"),
     ("passive_best", "passive damper of best road holding"),
     ("skyhook_on_off", "on-off skyhook (Karnopp)"),
     ("groundhook", "on-off groundhook"),
@@ -162,6 +162,11 @@ fn main() {
             loss_chain(&car, &profile, &table, &damper, &Sensors::default(), &opts).expect("chain");
         let chain_p =
             loss_chain(&car, &profile, &table, &damper, &Sensors::paper(), &bare).expect("chain");
+        let complementary =
+            LossChainOptions { accel_estimator: Some(AccelEstimator::Complementary), ..bare };
+        let chain_c =
+            loss_chain(&car, &profile, &table, &damper, &Sensors::default(), &complementary)
+                .expect("chain");
         println!("## {name}\n");
         let cells: Vec<String> = chain
             .oracle
@@ -210,9 +215,11 @@ fn main() {
                 .get("f_product")
                 .map_or(f64::NAN, |r| r.comfort_gain)
         };
+        let gc = |n: &str| chain_c.get(n).map_or(f64::NAN, |r| r.comfort_gain);
         defaults.push(format!(
-            "| {name} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % |",
+            "| {name} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % |",
             100.0 * g("f_product"),
+            100.0 * gc("f_product"),
             100.0 * run(&damper, &clipped),
             100.0 * run(&damper, &w1),
             100.0 * run(&hard, &hard_floor),
@@ -294,9 +301,11 @@ fn main() {
                 .map_or("-".into(), |x| format!("{:.1} %", 100.0 * x))
         };
         est.push(format!(
-            "| {name} | {} | {} | {} | {} |",
+            "| {name} | {} | {} | {} | {} | {} | {} |",
             ve(&chain, "e_estimators"),
             ve(&chain, "f_product"),
+            ve(&chain_c, "e_estimators"),
+            ve(&chain_c, "f_product"),
             ve(&chain_p, "e_estimators"),
             ve(&chain_p, "f_product")
         ));
@@ -314,14 +323,16 @@ fn main() {
     println!(
         "Comfort gain of the product (f) at equal road holding, default sensors. Default: \
          `Damper::mr_default()` (250 Ns/m + 15 N off-state), `ClipLaw::Eq6` with `c_min` 0 \
-         (the damper's own off-state), band weights [1, 1, 1, 2]. The hard damper is \
+         (the damper's own off-state), band weights [1, 1, 1, 3], the inertial body-velocity \
+         filter (the complementary filter: `AccelEstimator::Complementary`, 0.1 Hz, damping \
+         0.5). The hard damper is \
          `Damper::mr_hard_off_state()` (800 Ns/m + 60 N off-state, the earlier default) with \
          eq. (6)'s `c_min` 800 Ns/m.\n"
     );
     println!(
-        "| drive | default | clipped law | band weights 1 | hard damper | hard damper, band weights 1 |"
+        "| drive | default | complementary filter | clipped law | band weights 1 | hard damper | hard damper, band weights 1 |"
     );
-    println!("|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|");
     for d in defaults {
         println!("{d}");
     }
@@ -346,8 +357,10 @@ fn main() {
         "\nThe best fixed cell reaches the 20 % goal on {ceiling_met} of 3 roads, and the product \
          (switching between the schedule's cells) stays below the best fixed cell on {below} of 3: \
          beyond that ceiling the goal needs a faster damper (the column of the instantaneous \
-         damper) or better body-velocity estimates (the section below) more than a better \
-         schedule."
+         damper, and the section on the response time) or another law (SH-ADD gains 21-24 % in \
+         the same loop) more than a better schedule. The body-velocity estimate is no longer \
+         the limit: with the inertial filter its error is 2-6 % (the last section), and rungs \
+         (d) and (e) differ by 0.3-2 points."
     );
     println!("\n## The linear and the semi-active schedule in the loop\n");
     println!(
@@ -383,9 +396,9 @@ fn main() {
     println!("\n## Body-velocity estimate: RMS error / RMS of the true body velocity\n");
     println!("Goal: within 10 % on every paper road with the default sensors.\n");
     println!(
-        "| drive | default sensors, rung (e) | default sensors, product | paper sensors (rel. displacement only), rung (e) | paper sensors, product |"
+        "| drive | default (inertial filter), rung (e) | default, product | complementary filter, rung (e) | complementary filter, product | paper sensors (rel. displacement only), rung (e) | paper sensors, product |"
     );
-    println!("|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|");
     for e in est {
         println!("{e}");
     }

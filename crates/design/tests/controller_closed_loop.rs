@@ -138,7 +138,7 @@ fn closed_loop(schedule: PaperSchedule, label: &str) {
     let options = DesignOptions { damper: hard, c_min: 800.0, ..DesignOptions::default() };
     let mut settings = design_settings(&car, &schedule, &options).unwrap();
     settings.clip_law = ClipLaw::Eq6;
-    // and the unweighted band detector (the default weights [1, 1, 1, 2] favour the top band,
+    // and the unweighted band detector (the default weights [1, 1, 1, 3] favour the top band,
     // the better cell on these broadband roads, at some cost in road holding against a fixed
     // 1500 Ns/m damper: -12.9 % sprung acceleration, +3.3 % dynamic load on this drive)
     settings.band_weights = [1.0; 4];

@@ -70,7 +70,7 @@ pub struct LossChainOptions {
     /// The fusion's error damping ratio; `None`: the controller's default.
     pub accel_damping: Option<f32>,
     /// Band weights of the extra product run `f_product_weighted` (the detector calibrated to
-    /// pick the band the oracle picks on the paper's roads; default `[1, 1, 1, 3]`).
+    /// pick the band the oracle picks on the paper's roads; default `[1, 1, 1, 4]`).
     pub weighted_band_weights: [f32; 4],
     /// The fusion's reference; `None`: the controller's default.
     pub accel_reference: Option<AccelReference>,
@@ -100,7 +100,7 @@ impl Default for LossChainOptions {
             accel_reference: None,
             accel_estimator: None,
             accel_damping: None,
-            weighted_band_weights: [1.0, 1.0, 1.0, 3.0],
+            weighted_band_weights: [1.0, 1.0, 1.0, 4.0],
             band_weights: None,
         }
     }
