@@ -231,6 +231,7 @@ def sqp_minimize(
     callback: Optional[Callable[[NDArray[np.float64], Dict[str, Any]], Any]] = None,
     hess: Optional[Callable[[NDArray[np.float64]], Any]] = None,
     second_order: str = "hessian",
+    scaling: str = "none",
 ) -> dict[str, Any]: ...
 
 @final

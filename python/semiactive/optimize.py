@@ -91,7 +91,9 @@ DEFAULT_MAXITER = 200
 
 #: The keys ``options`` accepts: scipy's ``maxiter``, ``ftol`` (SLSQP's name of ``tol``),
 #: ``disp``, and ours (``tol``, an alias of the argument).
-OPTION_KEYS = ("maxiter", "ftol", "disp", "tol")
+OPTION_KEYS = ("maxiter", "ftol", "disp", "tol", "scaling")
+#: The values of ``options["scaling"]``.
+SCALINGS = ("none", "gradient", "auto")
 
 #: The names ``method`` accepts (None is the same solver).
 METHODS = ("sqp", "semiactive")
@@ -107,8 +109,11 @@ def _as_float(value: Any, name: str) -> float:
     return x
 
 
-def _options(options: Optional[Mapping[str, Any]], tol: Optional[Any]) -> Tuple[float, int, bool]:
-    """``(tol, maxiter, disp)`` from ``tol`` and ``options``; unknown keys are a SettingsError."""
+def _options(
+    options: Optional[Mapping[str, Any]], tol: Optional[Any]
+) -> Tuple[float, int, bool, str]:
+    """``(tol, maxiter, disp, scaling)`` from ``tol`` and ``options``; unknown keys are a
+    SettingsError."""
     if options is None:
         options = {}
     if not isinstance(options, Mapping):
@@ -129,7 +134,13 @@ def _options(options: Optional[Mapping[str, Any]], tol: Optional[Any]) -> Tuple[
     disp = options.get("disp", False)
     if not isinstance(disp, (bool, np.bool_, int)):
         raise SettingsError(f"options['disp'] must be a bool, got {disp!r}")
-    return t, maxiter, bool(disp)
+    scaling = options.get("scaling", "none")
+    if scaling not in SCALINGS:
+        raise SettingsError(
+            f"options['scaling'] must be one of {', '.join(repr(x) for x in SCALINGS)}, "
+            f"got {scaling!r}"
+        )
+    return t, maxiter, bool(disp), str(scaling)
 
 
 def minimize(
@@ -184,8 +195,12 @@ def minimize(
             ``step_length``. Raising ``StopIteration`` in it ends the solve (status
             ``Stopped``); any other exception propagates.
         options: ``maxiter`` (iteration limit, 1..=:data:`MAX_ITERATIONS`, default 200),
-            ``ftol`` (as ``tol``), ``disp`` (print the outcome), ``tol``; any other key is a
-            SettingsError naming it.
+            ``ftol`` (as ``tol``), ``disp`` (print the outcome), ``tol``, ``scaling``
+            (``"none"``, the default; ``"gradient"``: IPOPT's gradient-based scaling of the
+            objective and constraints at the start; ``"auto"``: the variables scaled by their
+            magnitude at the start, ``max(|x0_j|, 1)``, then the gradient-based rule, for
+            variables of very different orders such as HS54's; the tolerances then apply to the
+            scaled problem); any other key is a SettingsError naming it.
 
     Returns:
         An :class:`OptimizeResult`. Not converging is a status, not an exception.
@@ -203,8 +218,8 @@ def minimize(
             )
     elif callable(method) and method is not sqp:
         raise SettingsError("method must be None, 'sqp' or 'semiactive' (or semiactive.sqp)")
-    t, maxiter, disp = _options(options, tol)
-    result = _solve(fun, x0, args, jac, hess, bounds, constraints, t, maxiter, callback)
+    t, maxiter, disp, scaling = _options(options, tol)
+    result = _solve(fun, x0, args, jac, hess, bounds, constraints, t, maxiter, callback, scaling)
     if disp:
         print(f"{result['message']} (status {result['status']}): f = {result['fun']:.6g}, "
               f"{result['nit']} iterations, {result['nfev']} function evaluations")
@@ -233,7 +248,7 @@ def sqp(
     accepted and not used. scipy hands the user's callback over unchanged; it is called as in
     :func:`minimize` (``callback(xk)``, or ``callback(intermediate_result)`` when that is its
     only parameter). Options as in :func:`minimize` (``maxiter``,
-    ``ftol``, ``disp``, ``tol``); unknown ones are a SettingsError.
+    ``ftol``, ``disp``, ``tol``, ``scaling``); unknown ones are a SettingsError.
 
     Returns:
         a ``scipy.optimize.OptimizeResult`` when scipy is installed, else an
@@ -241,8 +256,8 @@ def sqp(
     """
     if hessp is not None and not callable(hessp):
         raise TypeError("hessp must be callable or None")
-    t, maxiter, disp = _options(options, None)
-    result = _solve(fun, x0, args, jac, hess, bounds, constraints, t, maxiter, callback)
+    t, maxiter, disp, scaling = _options(options, None)
+    result = _solve(fun, x0, args, jac, hess, bounds, constraints, t, maxiter, callback, scaling)
     if disp:
         print(f"{result['message']} (status {result['status']}): f = {result['fun']:.6g}")
     try:
@@ -263,6 +278,7 @@ def _solve(
     tol: float,
     maxiter: int,
     callback: Optional[Callable[..., Any]],
+    scaling: str = "none",
 ) -> OptimizeResult:
     if not callable(fun):
         raise TypeError("fun must be callable")
@@ -294,7 +310,8 @@ def _solve(
     if callback is not None and not callable(callback):
         raise TypeError("callback must be callable or None")
     native_callback = None if callback is None else _native_callback(callback)
-    raw = sqp_minimize(fun, x, jac, lower, upper, ineq, eq, tol, maxiter, native_callback, hess=hess)
+    raw = sqp_minimize(fun, x, jac, lower, upper, ineq, eq, tol, maxiter, native_callback,
+                       hess=hess, scaling=scaling)
     result = OptimizeResult(raw)
     result["status"] = STATUS_CODES.get(result["status_name"], 8)
     result["multipliers"] = np.concatenate([result["multipliers_eq"], result["multipliers_ineq"]])

@@ -18,7 +18,7 @@ use pyo3::types::PyDict;
 use semiactive_optimizer::sqp::finite_difference::{self, FiniteDifferenceScheme};
 use semiactive_optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, DMatrix, DVector, Evaluation, EvaluationRequest,
-    Gradient, IterationLog, NonlinearProgram, Objective, ProblemSize, SecondOrderCheck,
+    Gradient, IterationLog, NonlinearProgram, Objective, ProblemSize, Scaling, SecondOrderCheck,
     SqpSettings, SqpSolver,
 };
 
@@ -343,7 +343,7 @@ type BlockSpec<'py> = (Bound<'py, PyAny>, Option<Bound<'py, PyAny>>);
 /// Runs the SQP solver on Python callbacks (see ``semiactive.minimize`` for the public API).
 ///
 /// sqp_minimize(fun, x0, jac, lower, upper, ineq, eq, tol, maxiter, callback=None, hess=None,
-/// second_order="hessian") -> dict
+/// second_order="hessian", scaling="none") -> dict
 ///
 /// fun(x) -> f, or (f, g) when jac is True; jac: None or '3-point' (central finite
 /// differences), '2-point' (forward), True, or a callable jac(x) -> g; lower/upper: bounds (length n, +-inf for none); ineq/eq: lists of (fun, jac or
@@ -354,9 +354,12 @@ type BlockSpec<'py> = (Bound<'py, PyAny>, Option<Bound<'py, PyAny>>);
 /// StopIteration in it ends the solve with status Stopped; hess: None or scipy's hess(x) -> (n, n),
 /// the objective's Hessian, used by the second-order check at termination; second_order: 'off',
 /// 'hessian' (check only with hess) or 'finite-difference' (with hess, or else finite
-/// differences of the gradients). An exception raised by a callback propagates unchanged.
+/// differences of the gradients); scaling: 'none', 'gradient' (IPOPT's gradient-based factors of
+/// the objective and constraints at the start) or 'auto' (the variables by their magnitude at
+/// the start, then the gradient-based rule). An exception raised by a callback propagates
+/// unchanged.
 #[pyfunction]
-#[pyo3(signature = (fun, x0, jac, lower, upper, ineq, eq, tol, maxiter, callback=None, hess=None, second_order="hessian"))]
+#[pyo3(signature = (fun, x0, jac, lower, upper, ineq, eq, tol, maxiter, callback=None, hess=None, second_order="hessian", scaling="none"))]
 #[allow(clippy::too_many_arguments)] // one argument per part of the problem
 pub fn sqp_minimize<'py>(
     py: Python<'py>,
@@ -372,7 +375,18 @@ pub fn sqp_minimize<'py>(
     callback: Option<Bound<'py, PyAny>>,
     hess: Option<Bound<'py, PyAny>>,
     second_order: &str,
+    scaling: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let scaling = match scaling {
+        "none" => Scaling::None,
+        "gradient" => Scaling::GradientBased { max_gradient: 100.0 },
+        "auto" => Scaling::Automatic { max_gradient: 100.0 },
+        other => {
+            return Err(SettingsError::new_err(format!(
+                "scaling must be 'none', 'gradient' or 'auto', got {other:?}"
+            )));
+        }
+    };
     let second_order = match second_order {
         "off" => SecondOrderCheck::Off,
         "hessian" => SecondOrderCheck::WithHessian,
@@ -428,6 +442,7 @@ pub fn sqp_minimize<'py>(
         complementarity_tol_abs: tol,
         complementarity_tol_rel: tol,
         second_order,
+        scaling,
         ..SqpSettings::default()
     };
     let mut solver = SqpSolver::new(settings).map_err(sqp_settings_error)?;

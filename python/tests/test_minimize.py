@@ -43,7 +43,7 @@ KNOWN = {
 # Problems whose published f* our solver does not reach from the standard start, for reasons
 # recorded and re-checked in crates/optimizer/tests/hs_suite.rs: another strict local minimum
 # (HS16, HS20, HS55, HS59, HS97, HS98) or our known failure (HS54, the plateau of a badly scaled
-# objective). The other checks still apply to them; every other problem must reach f*.
+# objective, which options={"scaling": "auto"} solves: test_automatic_scaling_solves_hs54). The other checks still apply to them; every other problem must reach f*.
 NOT_AT_F_STAR = {16, 20, 54, 55, 59, 97, 98}
 
 
@@ -383,3 +383,20 @@ def test_callback_sees_every_iteration_and_can_stop_the_solve() -> None:
         sa.minimize(**scipy_style(p), callback=boom)
     with pytest.raises(TypeError, match="callback"):
         sa.minimize(**scipy_style(p), callback=3)
+
+
+@pytest.mark.parametrize("analytic", [True, False], ids=["exact-derivatives", "finite-differences"])
+def test_automatic_scaling_solves_hs54(analytic: bool) -> None:
+    """HS54's variables range over 1e-3 .. 1e8: unscaled, the first step lands on the objective's
+    plateau (a confident stationary point, recorded in NOT_AT_F_STAR); with the variables scaled
+    by their start magnitudes it reaches the published f*."""
+    p = hs.by_number(54)
+    assert p is not None
+    plain = sa.minimize(**scipy_style(p, analytic), options={"maxiter": 500})
+    assert abs(plain.fun - p.f_star) > 0.1
+    r = sa.minimize(**scipy_style(p, analytic), options={"maxiter": 500, "scaling": "auto"})
+    assert r.success, (r.status_name, r.message)
+    assert abs(r.fun - p.f_star) <= 1e-6 * abs(p.f_star), (r.fun, p.f_star)
+    assert hs.violation(p, r.x) <= FEASIBLE
+    with pytest.raises(sa.SettingsError, match=r"options\['scaling'\]"):
+        sa.minimize(**scipy_style(p, analytic), options={"scaling": "ipopt"})

@@ -1,9 +1,11 @@
 //! The SQP on problems outside the Hock-Schittkowski set (`semiactive_hs_suite::beyond_hs`),
 //! and the second-order check with a problem's own Hessian.
 //!
-//! Each problem is solved from its standard start under four settings: the defaults, the
-//! second-order check by finite differences, gradient-based scaling, and (for the badly scaled
-//! geometric program and HS54, the scaling failure of the HS suite) user scaling of the variables. The table is printed; the assertions say
+//! Each problem is solved from its standard start under five settings: the defaults, the
+//! second-order check by finite differences, gradient-based scaling, automatic scaling (the
+//! variables by their start magnitudes, then gradient-based), and (for the badly scaled
+//! geometric program and HS54, the scaling failure of the HS suite) user scaling of the
+//! variables (for HS54 `max(|x0|, 1)`, which leaves `x5`, of scale 0.05, unscaled and fails). The table is printed; the assertions say
 //! which settings must reach `f*` (relative error `<= 1e-6`, violation `<= 1e-6`) and pin down
 //! the failures that remain, so that any change of behaviour shows.
 
@@ -39,12 +41,17 @@ fn gradient_scaling() -> SqpSettings {
     }
 }
 
-/// The four settings of the table.
+/// The settings of the table.
 fn settings_for(p: &HsProblem) -> Vec<(&'static str, SqpSettings)> {
+    let automatic = SqpSettings {
+        scaling: Scaling::Automatic { max_gradient: 100.0 },
+        ..SqpSettings::default()
+    };
     let mut v = vec![
         ("default", SqpSettings::default()),
         ("fd-second-order", fd_check()),
         ("gradient-scaling", gradient_scaling()),
+        ("automatic-scaling", automatic),
     ];
     if p.number == 54 {
         // The variables' own magnitudes at x0 as their scales.
@@ -91,6 +98,8 @@ const MUST_SOLVE: &[(u32, &str)] = &[
     (3203, "fd-second-order"),
     (3204, "default"),
     (3205, "default"),
+    (54, "automatic-scaling"),
+    (3103, "automatic-scaling"),
 ];
 
 /// `(problem number, setting, status)`: failures of ours, pinned so that a change shows. MGH 3

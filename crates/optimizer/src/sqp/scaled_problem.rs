@@ -28,15 +28,22 @@ pub(crate) struct ScaleFactors {
 /// but never below this (IPOPT's `nlp_scaling_min_value`).
 const MIN_FACTOR: f64 = 1e-8;
 
+/// The automatic scale of a variable from its start value: `|x0|`, floored at `1e-3`; 1 for a
+/// start at 0 (or non-finite), which says nothing about the variable's scale.
+fn typical_magnitude(x0: f64) -> f64 {
+    if x0 == 0.0 || !x0.is_finite() { 1.0 } else { x0.abs().max(1e-3) }
+}
+
 impl ScaleFactors {
     /// The factors of `scaling` for a problem with `n` variables and `m` constraints;
-    /// `at_start` is the evaluation at the start (values and derivatives) for the
-    /// gradient-based rule. `None` when every factor is 1 (the problem is solved as given).
-    /// `Err` names a user vector of the wrong length.
+    /// `at_start` is the evaluation at the projected start `x0` (values and derivatives) for the
+    /// gradient-based and automatic rules. `None` when every factor is 1 (the problem is solved
+    /// as given). `Err` names a user vector of the wrong length.
     pub(crate) fn new(
         scaling: &Scaling,
         n: usize,
         m: usize,
+        x0: &DVector<f64>,
         at_start: Option<&Evaluation>,
     ) -> Result<Option<Self>, (&'static str, usize, usize)> {
         let factors = match scaling {
@@ -54,20 +61,27 @@ impl ScaleFactors {
                     constraints: DVector::from_column_slice(constraints),
                 }
             }
-            Scaling::GradientBased { max_gradient } => {
+            Scaling::GradientBased { max_gradient } | Scaling::Automatic { max_gradient } => {
                 let Some(e) = at_start else { return Ok(None) };
+                let d = if matches!(scaling, Scaling::Automatic { .. }) {
+                    x0.map(typical_magnitude)
+                } else {
+                    DVector::from_element(n, 1.0)
+                };
                 let rule = |norm: f64| {
                     if norm > *max_gradient { (max_gradient / norm).max(MIN_FACTOR) } else { 1.0 }
                 };
+                // the derivatives in the scaled variables: D grad f, J D
+                let scaled_norm = |row: &mut dyn Iterator<Item = f64>| {
+                    row.zip(d.iter()).map(|(g, dj)| (g * dj).abs()).fold(0.0, f64::max)
+                };
+                let objective = rule(scaled_norm(&mut e.gradient.iter().copied()));
                 let rows = e.inequality_jacobian.row_iter().chain(e.equality_jacobian.row_iter());
-                Self {
-                    objective: rule(e.gradient.amax()),
-                    variables: DVector::from_element(n, 1.0),
-                    constraints: DVector::from_iterator(
-                        e.inequalities.len() + e.equalities.len(),
-                        rows.map(|r| rule(r.amax())),
-                    ),
-                }
+                let constraints = DVector::from_iterator(
+                    e.inequalities.len() + e.equalities.len(),
+                    rows.map(|r| rule(scaled_norm(&mut r.iter().copied()))),
+                );
+                Self { objective, variables: d, constraints }
             }
         };
         let trivial = factors.objective == 1.0

@@ -142,6 +142,18 @@ pub enum Scaling {
         /// default there `100`). Finite, `> 0`.
         max_gradient: f64,
     },
+    /// Variables scaled by their magnitude at the projected start, `d_j = max(|x0_j|, 1e-3)`
+    /// (`d_j = 1` for `x0_j = 0`, which says nothing about the scale; a variable of order `1e6`
+    /// becomes order 1), then the objective and constraints by [`Scaling::GradientBased`]'s rule
+    /// on the derivatives in the scaled variables (`D grad f`, `J D`). For problems whose
+    /// variables differ by orders of magnitude and start at their typical size (HS54); it is
+    /// not the default because the tolerances then apply to the scaled problem (on the HS suite
+    /// it reaches `f*` on 94 problems where the default reaches 96, and solves HS54 and HS59,
+    /// which the default does not).
+    Automatic {
+        /// As for [`Scaling::GradientBased`]. Finite, `> 0`.
+        max_gradient: f64,
+    },
     /// Factors given by the user (all finite and `> 0`).
     User {
         /// `s_f`.
@@ -269,7 +281,7 @@ impl SqpSettings {
         positive("negative_curvature_tol", self.negative_curvature_tol)?;
         match &self.scaling {
             Scaling::None => {}
-            Scaling::GradientBased { max_gradient } => {
+            Scaling::GradientBased { max_gradient } | Scaling::Automatic { max_gradient } => {
                 positive("scaling.max_gradient", *max_gradient)?;
             }
             Scaling::User { objective, variables, constraints } => {

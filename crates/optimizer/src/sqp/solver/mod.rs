@@ -203,8 +203,8 @@ impl SqpSolver {
         let factors = match &self.settings.scaling {
             Scaling::None => None,
             scaling => {
-                let start = if matches!(scaling, Scaling::GradientBased { .. }) {
-                    let x = DVector::from_fn(n, |j, _| x0[j].clamp(lower[j], upper[j]));
+                let x = DVector::from_fn(n, |j, _| x0[j].clamp(lower[j], upper[j]));
+                let start = if evaluates_at_start(scaling) {
                     let mut e = Evaluation::zeros(n, mi, me);
                     problem
                         .evaluate(&x, EvaluationRequest::ValuesAndDerivatives, &mut e)
@@ -213,7 +213,7 @@ impl SqpSolver {
                 } else {
                     None
                 };
-                ScaleFactors::new(scaling, n, mi + me, start.as_ref()).map_err(
+                ScaleFactors::new(scaling, n, mi + me, &x, start.as_ref()).map_err(
                     |(field, expected, found)| SolveError::Dimension { field, expected, found },
                 )?
             }
@@ -239,7 +239,7 @@ impl SqpSolver {
         let mut solution =
             self.solve_prepared(&scaled, &x0, &scaled_lower, &scaled_upper, &mut scaled_callback)?;
         factors.unscale(&mut solution, &self.workspaces[0].point.current, &lower, &upper);
-        if matches!(self.settings.scaling, Scaling::GradientBased { .. }) {
+        if evaluates_at_start(&self.settings.scaling) {
             // The evaluation at the start that set the factors.
             solution.function_evaluations += 1;
             solution.gradient_evaluations += 1;
@@ -285,4 +285,9 @@ impl SqpSolver {
         solution.qp_interior_point_solves -= ipm_before;
         Ok(solution)
     }
+}
+
+/// `true` for the scalings whose factors come from an evaluation at the start.
+const fn evaluates_at_start(scaling: &Scaling) -> bool {
+    matches!(scaling, Scaling::GradientBased { .. } | Scaling::Automatic { .. })
 }
