@@ -132,7 +132,8 @@ pub const KALMAN: semiactive_controller::KalmanTable = semiactive_controller::Ka
 /// Inertial body-velocity filter tabulated over speed (generated).
 pub const INERTIAL: semiactive_controller::InertialTable = semiactive_controller::InertialTable {
     speeds: [2.5_f32, 5.0_f32, 10.0_f32, 15.0_f32, 20.0_f32, 25.0_f32, 30.0_f32, 40.0_f32],
-    stage_samples: [2000_u32, 8000_u32],
+    prime_samples: 2000_u32,
+    stage_samples: [4000_u32, 10000_u32],
     nodes: [
         semiactive_controller::InertialNode {
             ad: [

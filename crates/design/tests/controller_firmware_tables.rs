@@ -54,7 +54,10 @@ fn firmware_tables_are_the_current_design() {
         }
     }
     let (i, fi) = (&settings.inertial, &firmware_tables::INERTIAL);
-    assert_eq!((i.speeds, i.stage_samples), (fi.speeds, fi.stage_samples));
+    assert_eq!(
+        (i.speeds, i.prime_samples, i.stage_samples),
+        (fi.speeds, fi.prime_samples, fi.stage_samples)
+    );
     for (a, b) in i.nodes.iter().zip(fi.nodes.iter()) {
         let xs = a.ad.iter().flatten().chain(&a.bd).chain(a.gains.iter().flatten());
         let ys = b.ad.iter().flatten().chain(&b.bd).chain(b.gains.iter().flatten());
