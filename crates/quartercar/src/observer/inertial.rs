@@ -189,8 +189,7 @@ mod tests {
     #[test]
     fn bad_noise_is_named() {
         let car = QuarterCar::default();
-        let mut n = InertialNoise::default();
-        n.bias_drift = 0.0;
+        let n = InertialNoise { bias_drift: 0.0, ..InertialNoise::default() };
         let e = design_inertial(&car, &Road::asphalt(), 20.0, 1000.0, &n).unwrap_err();
         assert!(e.to_string().contains("bias_drift"), "{e}");
     }
