@@ -37,12 +37,15 @@ from semiactive._native import (
     SolverError,
     UnknownNameError,
     __version__,
+    comfort_class,
     frequency_response,
     output_unit,
     state_space,
     variance,
     variance_grad,
     variances,
+    weighted_accel_variance,
+    weighted_accel_variance_grad,
 )
 from semiactive.closed_loop import LossChainResult, LossChainRun, loss_chain
 from semiactive.damping import (
@@ -93,6 +96,7 @@ __all__ = [
     "UnknownNameError",
     "__version__",
     "baselines",
+    "comfort_class",
     "frequency_response",
     "loss_chain",
     "state_space",
@@ -109,6 +113,8 @@ __all__ = [
     "variance_grad",
     "variance_grid",
     "variances",
+    "weighted_accel_variance",
+    "weighted_accel_variance_grad",
     # FMU export
     "export_fmu",
 ]

@@ -208,6 +208,24 @@ def variance_grad(
 def frequency_response(
     car: QuarterCar, c1: float, c2: float, output: str, freqs_hz: ArrayLike
 ) -> NDArray[np.complex128]: ...
+def weighted_accel_variance(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    c1: float,
+    c2: float,
+    weighting: str = "Wk",
+    band: _Band = None,
+) -> float: ...
+def weighted_accel_variance_grad(
+    car: QuarterCar,
+    road: Road,
+    speed: float,
+    c1: float,
+    c2: float,
+    weighting: str = "Wk",
+) -> Tuple[float, float, float]: ...
+def comfort_class(a_w: float) -> str: ...
 def state_space(
     car: QuarterCar,
     c1: float,

@@ -119,7 +119,6 @@ fn model_error_message(err: &ModelError, msg: String) -> PyErr {
     }
 }
 
-/// The Python exception for a [`ModelError`] (see [`model_error_with`]).
 /// Checks the coefficients of a time-domain run: each finite and `>= 0` `Ns/m`. Both zero is
 /// allowed here (a simulated undamped car stays finite), unlike `Damping::new` for variances.
 pub fn check_coefficients(c1: f64, c2: f64) -> PyResult<()> {
@@ -133,6 +132,7 @@ pub fn check_coefficients(c1: f64, c2: f64) -> PyResult<()> {
     Ok(())
 }
 
+/// The Python exception for a [`ModelError`] (see [`model_error_with`]).
 pub fn model_error(err: ModelError) -> PyErr {
     model_error_with(&err, "")
 }

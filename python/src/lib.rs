@@ -6,6 +6,7 @@
 mod args;
 mod broadcast;
 mod closed_loop;
+mod comfort;
 mod damping;
 mod errors;
 mod fmu;
@@ -66,6 +67,8 @@ mod _native {
     use crate::tradeoffs::{baselines, pareto_front};
     #[pymodule_export]
     use crate::variance::{variance, variance_grad, variances};
+    #[pymodule_export]
+    use crate::comfort::{comfort_class, weighted_accel_variance, weighted_accel_variance_grad};
     #[pymodule_export]
     use crate::vehicle::PyQuarterCar;
 

@@ -17,6 +17,7 @@
 //! Units are SI throughout; frequencies are in Hz at the API and in rad/s inside.
 
 mod band;
+pub mod comfort;
 mod damping;
 mod error;
 mod frequency_response;
