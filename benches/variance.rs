@@ -6,6 +6,9 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use semiactive::quartercar::comfort::{
+    Weighting, weighted_accel_variance, weighted_accel_variance_gradient,
+};
 use semiactive::quartercar::state_space::lyapunov_variances;
 use semiactive::quartercar::{
     Band, Damping, Output, QuarterCar, RandomResponse, Road, variance_gradient,
@@ -87,6 +90,34 @@ fn benches(c: &mut Criterion) {
                 black_box(damping),
             )
             .unwrap()
+        })
+    });
+    // ISO 2631-1: the W_k-weighted body acceleration (spectral integral of order 13)
+    let wk = Weighting::Wk;
+    g.bench_function("weighted acceleration a_w^2 (Wk), full band", |b| {
+        b.iter(|| {
+            weighted_accel_variance(
+                &car,
+                &road,
+                black_box(speed),
+                black_box(damping),
+                wk,
+                Band::FULL,
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("weighted acceleration a_w^2 (Wk), full band, with gradient", |b| {
+        b.iter(|| {
+            weighted_accel_variance_gradient(&car, &road, black_box(speed), black_box(damping), wk)
+                .unwrap()
+        })
+    });
+    let band = Band::new(4.0, 8.0).unwrap();
+    g.bench_function("weighted acceleration a_w^2 (Wk), 4-8 Hz", |b| {
+        b.iter(|| {
+            weighted_accel_variance(&car, &road, black_box(speed), black_box(damping), wk, band)
+                .unwrap()
         })
     });
     g.finish();

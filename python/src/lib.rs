@@ -36,6 +36,8 @@ mod _native {
     #[pymodule_export]
     use crate::closed_loop::{PyDamper, loss_chain_run};
     #[pymodule_export]
+    use crate::comfort::{comfort_class, weighted_accel_variance, weighted_accel_variance_grad};
+    #[pymodule_export]
     use crate::damping::{
         PyDampingResult, PySchedule, optimize_band, optimize_schedule, paper_policy,
     };
@@ -67,8 +69,6 @@ mod _native {
     use crate::tradeoffs::{baselines, pareto_front};
     #[pymodule_export]
     use crate::variance::{variance, variance_grad, variances};
-    #[pymodule_export]
-    use crate::comfort::{comfort_class, weighted_accel_variance, weighted_accel_variance_grad};
     #[pymodule_export]
     use crate::vehicle::PyQuarterCar;
 
