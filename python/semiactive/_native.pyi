@@ -35,6 +35,7 @@ __all__ = [
     "__version__",
     "baselines",
     "check_band",
+    "comfort_class",
     "frequency_response",
     "loss_chain_run",
     "optimize_band",
@@ -52,6 +53,8 @@ __all__ = [
     "variance_grad",
     "variance_grid",
     "variances",
+    "weighted_accel_variance",
+    "weighted_accel_variance_grad",
     # FMU export
     "export_fmu",
 ]
