@@ -52,6 +52,9 @@ fn main() {
         let rel = if rel.is_nan() { f64::INFINITY } else { rel };
         if rel > 1e-9 {
             above += 1;
+            if std::env::var_os("SHOW_ABOVE").is_some() {
+                eprintln!("{rel:.2e}: {c:?} {output} [{f1}, {f2}) Hz: {value:e} vs {want:e}");
+            }
         }
         if rel > worst.0 {
             worst = (rel, format!("{c:?} {output} [{f1}, {f2}) Hz: {value:e} vs {want:e}"));
