@@ -19,6 +19,7 @@
 mod band;
 pub mod comfort;
 mod damping;
+mod double_double;
 mod error;
 mod frequency_response;
 pub mod integral;

@@ -2,7 +2,7 @@
 
 use nalgebra::Complex;
 
-use crate::scalar::{Cx, Scalar, cx};
+use crate::scalar::{Arithmetic, Cx, Scalar, cx};
 
 /// `p(s)` at a complex point, by Horner's rule.
 #[inline]
@@ -28,7 +28,7 @@ pub(crate) fn eval_with_derivative(p: &[f64], s: Complex<f64>) -> (Complex<f64>,
 /// `c = [p0^2, 2 p0 p2 - p1^2, p2^2 + 2 p0 p4 - 2 p1 p3, 2 p2 p4 - p3^2, p4^2]`.
 /// On the imaginary axis `|p(jw)|^2 = sum_m c_m (-1)^m w^(2m)`.
 #[inline]
-pub(crate) fn even_square<T: Scalar>(p: &[T; 5]) -> [T; 5] {
+pub(crate) fn even_square<T: Arithmetic>(p: &[T; 5]) -> [T; 5] {
     let [p0, p1, p2, p3, p4] = *p;
     [
         p0 * p0,

@@ -9,8 +9,8 @@
 
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
-/// A real number the model can be evaluated with.
-pub trait Scalar:
+/// The arithmetic the closed forms need: field operations, with `f64` on the right, and `1/x`.
+pub trait Arithmetic:
     Copy
     + core::fmt::Debug
     + From<f64>
@@ -27,16 +27,29 @@ pub trait Scalar:
     + SubAssign
     + MulAssign
 {
+    /// `1 / self`.
+    fn recip(self) -> Self;
+}
+
+/// A real number the model can be evaluated with (its band integrals too).
+pub trait Scalar: Arithmetic {
     /// Whether the type carries derivatives (lets the value-only path skip derivative work).
     const CARRIES_DERIVATIVES: bool;
     /// The value (real part of a dual number).
     fn re(self) -> f64;
-    /// `1 / self`.
-    fn recip(self) -> Self;
+    /// The same number with its value replaced by `v` (derivatives kept).
+    fn with_re(self, v: f64) -> Self;
     /// `atan2(self, x)`.
     fn atan2(self, x: Self) -> Self;
     /// `ln(1 + self)`.
     fn ln_1p(self) -> Self;
+}
+
+impl Arithmetic for f64 {
+    #[inline]
+    fn recip(self) -> Self {
+        1.0 / self
+    }
 }
 
 impl Scalar for f64 {
@@ -46,8 +59,8 @@ impl Scalar for f64 {
         self
     }
     #[inline]
-    fn recip(self) -> Self {
-        1.0 / self
+    fn with_re(self, v: f64) -> Self {
+        v
     }
     #[inline]
     fn atan2(self, x: Self) -> Self {
@@ -187,6 +200,14 @@ impl MulAssign for Grad2 {
     }
 }
 
+impl Arithmetic for Grad2 {
+    #[inline]
+    fn recip(self) -> Self {
+        let r = 1.0 / self.v;
+        self.chain(r, -r * r)
+    }
+}
+
 impl Scalar for Grad2 {
     const CARRIES_DERIVATIVES: bool = true;
     #[inline]
@@ -194,9 +215,8 @@ impl Scalar for Grad2 {
         self.v
     }
     #[inline]
-    fn recip(self) -> Self {
-        let r = 1.0 / self.v;
-        self.chain(r, -r * r)
+    fn with_re(self, v: f64) -> Self {
+        Self { v, d: self.d }
     }
     #[inline]
     fn atan2(self, x: Self) -> Self {

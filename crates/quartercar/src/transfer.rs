@@ -22,7 +22,7 @@ use nalgebra::Complex;
 
 use crate::damping::Damping;
 use crate::output::Output;
-use crate::scalar::Scalar;
+use crate::scalar::Arithmetic;
 use crate::vehicle::{GRAVITY, QuarterCar};
 
 /// Ascending coefficients of the denominator (degree 4) and of the six numerators (degree <= 4),
@@ -35,23 +35,24 @@ pub(crate) struct Coefficients<T> {
     pub num: [[T; 5]; 6],
 }
 
-impl<T: Scalar> Coefficients<T> {
-    /// The coefficients for damping `(c1, c2)` `Ns/m`.
+impl<T: Arithmetic> Coefficients<T> {
+    /// The coefficients for damping `(c1, c2)` `Ns/m`, every operation in `T` (for `f64` and
+    /// the dual numbers the same operations as on plain `f64` parameters; in double-double the
+    /// coefficients keep about 32 digits).
     pub fn new(car: &QuarterCar, c1: T, c2: T) -> Self {
-        let (ms, mu, k, kt) = (car.ms(), car.mu(), car.k(), car.kt());
-        let z = T::from(0.0);
+        let [ms, mu, k, kt] = [car.ms(), car.mu(), car.k(), car.kt()].map(T::from);
+        let (z, one) = (T::from(0.0), T::from(1.0));
         let big_k = kt / (ms * mu);
         let c12 = c1 + c2;
-        let b3 = c1 * (1.0 / mu) + c12 * (1.0 / ms);
-        let den =
-            [T::from(big_k * k), c12 * big_k, T::from((k + kt) / mu + k / ms), b3, T::from(1.0)];
-        let tyre = [z, z, T::from(-k * (ms + mu) / (ms * mu)), -b3, T::from(-1.0)];
+        let b3 = c1 * (one / mu) + c12 * (one / ms);
+        let den = [big_k * k, c12 * big_k, (k + kt) / mu + k / ms, b3, one];
+        let tyre = [z, z, -k * (ms + mu) / (ms * mu), -b3, -one];
         let dl = -kt / ((ms + mu) * GRAVITY);
         let num = [
-            [z, z, T::from(big_k * k), c1 * big_k, z],
-            [z, z, -c2 * big_k, T::from(-kt / mu), z],
-            [z, T::from(big_k * k), c1 * big_k, z, z],
-            [z, -c2 * big_k, T::from(-kt / mu), z, z],
+            [z, z, big_k * k, c1 * big_k, z],
+            [z, z, -c2 * big_k, -kt / mu, z],
+            [z, big_k * k, c1 * big_k, z, z],
+            [z, -c2 * big_k, -kt / mu, z, z],
             tyre,
             tyre.map(|c| c * dl),
         ];

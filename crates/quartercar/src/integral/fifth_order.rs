@@ -1,7 +1,7 @@
 //! The closed-form spectral integral for the quarter car's fifth-order denominator
 //! `Q(s) = den(s) (s + A)` (paper eq. 19-20, rederived in a form that keeps its accuracy).
 
-use crate::scalar::Scalar;
+use crate::scalar::Arithmetic;
 
 /// Weights `J_m` such that, for `Q(s) = den(s) (s + A)` with the monic quartic
 /// `den(s) = s^4 + b3 s^3 + b2 s^2 + b1 s + b0` Hurwitz, `A > 0`, and any `P` of degree <= 4,
@@ -32,7 +32,7 @@ use crate::scalar::Scalar;
 ///
 /// in which every difference is a Routh-Hurwitz-type quantity that stays well conditioned as the
 /// damping goes to zero (the relative error stays near machine precision down to a few Ns/m).
-pub fn fifth_order_weights<T: Scalar>(den: &[T; 5], a: T) -> [T; 5] {
+pub fn fifth_order_weights<T: Arithmetic>(den: &[T; 5], a: T) -> [T; 5] {
     let [b0, b1, b2, b3, _] = *den;
     let h2 = b2 * b3 - b1;
     let h3 = b1 * h2 - b0 * b3 * b3;
@@ -47,6 +47,50 @@ pub fn fifth_order_weights<T: Scalar>(den: &[T; 5], a: T) -> [T; 5] {
         + a * b1 * (b0 * b3 - b1 * b2)
         + b0 * (b0 * b3 - b1 * b2);
     [n0 * inv / (a * b0), n1 * inv, n2 * inv, n3 * inv, n4 * inv]
+}
+
+/// Bounds on the absolute rounding error of each of [`fifth_order_weights`]`(den, a)` in `f64`
+/// (first-order running error analysis: every sum contributes a few `eps` times the sum of its
+/// terms' magnitudes, and the Routh-Hurwitz quantities `h2 = b2 b3 - b1`, `h3 = b1 h2 - b0 b3^2`
+/// carry their errors into every weight that uses them). Small against the weights for any car
+/// of practical damping; large where `h3` or a numerator is a near-total cancellation (a car far
+/// outside practical values), which is when the closed form must not be trusted.
+pub fn fifth_order_weight_errors(den: &[f64; 5], a: f64) -> [f64; 5] {
+    const EPS: f64 = f64::EPSILON;
+    let [b0, b1, b2, b3, _] = den.map(f64::abs);
+    let a = a.abs();
+    let h2 = b2 * b3 - b1;
+    let e_h2 = 2.0 * EPS * (b2 * b3 + b1);
+    let h3 = b1 * h2 - b0 * b3 * b3;
+    let e_h3 = b1 * e_h2 + 3.0 * EPS * (b1 * h2.abs() + b0 * b3 * b3);
+    let den_a = (((a + b3) * a + b2) * a + b1) * a + b0;
+    let a2 = a * a;
+    // magnitudes of the numerators' terms, and their sensitivity to h2 and h3
+    let m0 = h2.abs() * (a2 * a + b3 * a2) + a * (b0 * b3 + b1 * b2 + b2 * b2 * b3) + h3.abs();
+    let e0 = 6.0 * EPS * m0 + (a2 * a + b3 * a2) * e_h2 + e_h3;
+    let m1 = a2 * b3 + a * b3 * b3 + h2.abs();
+    let e1 = 4.0 * EPS * m1 + e_h2;
+    let m2 = a2 * b1 + a * b1 * b3 + b0 * b3;
+    let e2 = 4.0 * EPS * m2;
+    let m3 = a2 * (b1 * b2 + b0 * b3) + a * b1 * b1 + b0 * b1;
+    let e3 = 6.0 * EPS * m3;
+    let m4 = a2 * a * h3.abs()
+        + a2 * b0 * (b1 + b2 * b3)
+        + a2 * b1 * b2 * b2
+        + a * b1 * (b0 * b3 + b1 * b2)
+        + b0 * (b0 * b3 + b1 * b2);
+    let e4 = 8.0 * EPS * m4 + a2 * a * e_h3;
+    // w_m = n_m / (2 h3 den_a) (w_0 also over a b0): relative errors add
+    let inv = 1.0 / (2.0 * h3.abs() * den_a);
+    let rel_den = e_h3 * (2.0 * den_a) * inv + 8.0 * EPS;
+    let inv0 = inv / (a * b0);
+    [
+        (e0 + m0 * rel_den) * inv0,
+        (e1 + m1 * rel_den) * inv,
+        (e2 + m2 * rel_den) * inv,
+        (e3 + m3 * rel_den) * inv,
+        (e4 + m4 * rel_den) * inv,
+    ]
 }
 
 #[cfg(test)]

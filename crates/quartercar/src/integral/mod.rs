@@ -27,7 +27,7 @@ mod quadrature;
 
 pub use astrom::spectral_integral;
 pub use band::band_integral;
-pub use fifth_order::fifth_order_weights;
+pub use fifth_order::{fifth_order_weight_errors, fifth_order_weights};
 pub use quadrature::band_integral_by_quadrature;
 
 pub(crate) use band_input::BandEdges;

@@ -8,10 +8,11 @@ use nalgebra::Complex;
 use super::RandomResponse;
 use super::residues::{PartialFractions, SWITCH};
 use crate::band::Band;
+use crate::double_double::Dd;
 use crate::error::ModelError;
 use crate::integral::{
-    BandEdges, EPS, QUADRATURE_ACCEPT, fifth_order_weights, inaccurate, poles_are_separated,
-    resonance_breaks, spectral_band_quadrature,
+    BandEdges, EPS, QUADRATURE_ACCEPT, fifth_order_weight_errors, fifth_order_weights, inaccurate,
+    poles_are_separated, resonance_breaks, spectral_band_quadrature,
 };
 use crate::output::Output;
 use crate::polynomial::{eval_complex, eval_with_derivative, even_square};
@@ -28,7 +29,30 @@ pub(super) struct Model<T> {
     av: f64,
     /// `2 a v sigma^2`
     scale: f64,
+    /// The inputs, for the double-double evaluation of the full band.
+    inputs: Inputs,
 }
+
+/// What the model was built from.
+#[derive(Clone, Copy)]
+struct Inputs {
+    car: crate::vehicle::QuarterCar,
+    a: f64,
+    sigma: f64,
+    speed: f64,
+    c: [f64; 2],
+    output: Option<Output>,
+}
+
+/// Largest running error bound of the `f64` closed form, relative to the value, at which it is
+/// returned (the bound is a worst case: a car damped at 1 Ns/m bounds at 1e-11 while its value
+/// is within 3e-13 of the oracle); above it the full band is evaluated in double-double.
+const FULL_BAND_ACCEPT: f64 = 1e-10;
+
+/// Largest `f64` bound (relative) for which the double-double evaluation, whose rounding is
+/// about `1e-16` of `f64`'s, still keeps `1e-10`: beyond it the variance is a
+/// `ModelError::NumericalRange`.
+const FULL_BAND_EXTENDED_LIMIT: f64 = 1e5;
 
 /// The poles of `Q` and, where they are separated, the partial fractions over them.
 pub(super) struct Prepared<T> {
@@ -50,15 +74,82 @@ impl<T: Scalar> Model<T> {
             }
             None => n,
         };
-        Self { den: coeffs.den, nums, n, av, scale }
+        let inputs = Inputs {
+            car: r.car,
+            a: r.road.a(),
+            sigma: r.road.sigma(),
+            speed: r.speed,
+            c: [c1.re(), c2.re()],
+            output,
+        };
+        Self { den: coeffs.den, nums, n, av, scale, inputs }
     }
 
-    fn full_band(&self) -> [T; 6] {
+    /// The full-band variances by the closed form (`docs/model.md` §5.2). Each value's running
+    /// error bound (rounding in the weights, in `P(s) P(-s)` and in the final sum,
+    /// [`fifth_order_weight_errors`]) decides: within [`FULL_BAND_ACCEPT`] of the value, the
+    /// `f64` result; within [`FULL_BAND_EXTENDED_LIMIT`], the value evaluated again in
+    /// double-double from the car's parameters (the gradient, if any, stays the `f64` one);
+    /// beyond, an error. The choice depends on `f64` values only, so the value and gradient
+    /// paths choose alike and return the same value.
+    fn full_band(&self) -> Result<[T; 6], ModelError> {
         let w = fifth_order_weights(&self.den, T::from(self.av));
+        let den_re: [f64; 5] = self.den.map(|c| c.re());
+        let w_err = fifth_order_weight_errors(&den_re, self.av);
+        let w_re = w.map(|x| x.re().abs());
         let mut out = [T::from(0.0); 6];
+        let mut worst = 0.0_f64;
         for (o, num) in out.iter_mut().zip(&self.nums).take(self.n) {
             let c = even_square(num);
-            *o = (c[0] * w[0] + c[1] * w[1] + c[2] * w[2] + c[3] * w[3] + c[4] * w[4]) * self.scale;
+            let value =
+                (c[0] * w[0] + c[1] * w[1] + c[2] * w[2] + c[3] * w[3] + c[4] * w[4]) * self.scale;
+            let c_mag = even_square::<f64>(&num.map(|x| x.re().abs()));
+            let mut bound = 0.0;
+            for m in 0..5 {
+                let cm = c[m].re().abs();
+                // the weight's error, the coefficient's rounding (its terms' magnitudes), the sum
+                bound += cm * w_err[m] + 4.0 * EPS * c_mag[m] * w_re[m] + 6.0 * EPS * cm * w_re[m];
+            }
+            let v = value.re();
+            let rel = if v > 0.0 { bound * self.scale / v } else { f64::INFINITY };
+            worst = worst.max(if rel.is_nan() { f64::INFINITY } else { rel });
+            *o = value;
+        }
+        if worst <= FULL_BAND_ACCEPT {
+            return Ok(out);
+        }
+        if worst > FULL_BAND_EXTENDED_LIMIT {
+            return Err(ModelError::NumericalRange {
+                detail: "full-band variance (rounding bound relative to the value, double-double \
+                         included)",
+                value: worst,
+            });
+        }
+        let extended = self.full_band_extended();
+        for (o, e) in out.iter_mut().zip(extended).take(self.n) {
+            *o = o.with_re(e);
+        }
+        Ok(out)
+    }
+
+    /// The selected full-band variances evaluated in double-double from the car's parameters
+    /// (coefficients, road pole and closed form), rounded to `f64`.
+    fn full_band_extended(&self) -> [f64; 6] {
+        let i = &self.inputs;
+        let coeffs = Coefficients::<Dd>::new(&i.car, Dd::from(i.c[0]), Dd::from(i.c[1]));
+        let av = Dd::from(i.a) * i.speed;
+        let sigma = Dd::from(i.sigma);
+        let scale = av * sigma * sigma * 2.0;
+        let w = fifth_order_weights(&coeffs.den, av);
+        let mut out = [0.0; 6];
+        let selected: &[usize] = match i.output {
+            Some(o) => &[o.index()],
+            None => &[0, 1, 2, 3, 4, 5],
+        };
+        for (o, &l) in out.iter_mut().zip(selected) {
+            let c = even_square(&coeffs.num[l]);
+            *o = ((c[0] * w[0] + c[1] * w[1] + c[2] * w[2] + c[3] * w[3] + c[4] * w[4]) * scale)
+                .to_f64();
         }
         out
     }
@@ -119,7 +210,7 @@ impl<T: Scalar> Model<T> {
     /// The selected variances over one band (no allocation on the closed-form paths).
     pub(super) fn band(&self, band: Band) -> Result<[T; 6], ModelError> {
         if band.is_full() {
-            return Ok(self.full_band());
+            return self.full_band();
         }
         self.band_in(&self.prepare(), band)
     }
@@ -135,7 +226,7 @@ impl<T: Scalar> Model<T> {
     /// `f64` values only, so the value and gradient paths choose alike.
     fn band_in(&self, prepared: &Prepared<T>, band: Band) -> Result<[T; 6], ModelError> {
         if band.is_full() {
-            return Ok(self.full_band());
+            return self.full_band();
         }
         let zero = T::from(0.0);
         let k = self.scale / PI;
