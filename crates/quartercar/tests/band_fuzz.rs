@@ -149,8 +149,8 @@ fn a_sharp_resonance_below_a_large_real_pole_is_not_lost() {
     // zeta ~ 1e-4 body mode at 0.03 Hz under a 4.2e4 rad/s real pole (c2 = 5.6e5 Ns/m on a
     // 13 kg body): the open band [0.0015 Hz, inf) lost half its variance (0.498 relative) when
     // the quadrature mapped the whole band with the large pole as its scale; with the band split
-    // at the resonance's flanks it is within 3e-7 (the quadrature's own estimate is still
-    // optimistic there: issue 14)
+    // at the resonance's flanks it was within 3e-7 with the quadrature's own estimate still
+    // optimistic; now the open band is the full band less [0, f1), where no resonance lies
     let c = case(
         13.285322162939725,
         2226.486178606033,
@@ -166,5 +166,33 @@ fn a_sharp_resonance_below_a_large_real_pole_is_not_lost() {
     let (r, band) = accepted(&c, f1, f64::INFINITY).unwrap();
     let v = r.variance(Output::SprungVelocity, band).unwrap();
     let want = oracle::band_variance(&c, 2, f1, f64::INFINITY);
-    assert!((v / want - 1.0).abs() < 1e-6, "{v:e} vs {want:e}");
+    assert!((v / want - 1.0).abs() < 1e-9, "{v:e} vs {want:e}");
+    let g = r.variance_gradient(Output::SprungVelocity, band).unwrap();
+    assert_eq!(g.value, v);
+}
+
+#[test]
+fn open_band_of_a_lightly_damped_car_matches_extended_precision() {
+    // c1 = 1.6 Ns/m on a 34 kg body under a 28 t wheel: the open band [0.0106 Hz, inf) was an
+    // InaccurateBand error; as the full band less [0, f1) it is within rounding of the value
+    // evaluated with 40-digit arithmetic (mpmath: Åström's table for the full band on the exact
+    // coefficients, minus mpmath's quadrature of [0, f1)): 0.06629854849534823531. The oracle
+    // of these tests is 4.1e-9 off here.
+    let c = case(
+        34.34316174123026,
+        27615.689540390613,
+        3287891.130901539,
+        4004565.120775759,
+        1.6123215797147654,
+        0.0,
+        0.0012839256920009364,
+        1.3165297131398408e-5,
+        0.2745133099006684,
+    );
+    let f1 = 0.010615070251420255;
+    let (r, band) = accepted(&c, f1, f64::INFINITY).unwrap();
+    let v = r.variance(Output::SprungVelocity, band).unwrap();
+    #[allow(clippy::excessive_precision)]
+    let want = 0.066_298_548_495_348_235_31;
+    assert!((v / want - 1.0).abs() < 1e-12, "{v:e} vs {want:e}");
 }

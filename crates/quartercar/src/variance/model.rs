@@ -235,13 +235,50 @@ impl<T: Scalar> Model<T> {
             Some(pf) => pf.integrate(edges, k),
             None => ([zero; 6], [f64::INFINITY; 6]),
         };
+        let mut full = None;
         for l in 0..self.n {
             let v = out[l].re();
             if !(v > 0.0 && error[l] <= SWITCH * v) {
-                out[l] = self.quadrature(l, band, &prepared.plain)?;
+                out[l] = match self.open_band_complement(l, band, &prepared.plain, &mut full)? {
+                    Some(x) => x,
+                    None => self.quadrature(l, band, &prepared.plain)?,
+                };
             }
         }
         Ok(out)
+    }
+
+    /// An open band `[f1, inf)` as the full band (the guarded closed form) less `[0, f1)` by
+    /// quadrature, when that low part is at most half the full variance (so the difference
+    /// loses at most one bit): the low band holds no resonance above `f1`, which is where the
+    /// quadrature of the open band itself can be optimistic about its error (a lightly damped
+    /// mode far below a large real pole). `None` for other bands, or when the complement does
+    /// not apply. `full` caches the full-band values across outputs.
+    fn open_band_complement(
+        &self,
+        l: usize,
+        band: Band,
+        plain: &[Complex<f64>; 5],
+        full: &mut Option<[T; 6]>,
+    ) -> Result<Option<T>, ModelError> {
+        if band.f2_hz().is_finite() || band.f1_hz() <= 0.0 {
+            return Ok(None);
+        }
+        let total = match full {
+            Some(f) => f[l],
+            None => {
+                let f = self.full_band()?;
+                *full = Some(f);
+                f[l]
+            }
+        };
+        let Ok(low_band) = Band::new(0.0, band.f1_hz()) else { return Ok(None) };
+        let Ok(low) = self.quadrature(l, low_band, plain) else { return Ok(None) };
+        if total.re() > 0.0 && low.re() <= 0.5 * total.re() {
+            Ok(Some(total - low))
+        } else {
+            Ok(None)
+        }
     }
 
     /// The band integral of output `l` by adaptive quadrature, or
