@@ -25,7 +25,7 @@
 use nalgebra::{RowSVector, SMatrix, SVector};
 
 use super::discretize::discretize_n;
-use super::riccati::{RiccatiStatus, solve_filter_dare_n};
+use super::riccati::{RiccatiStatus, filter_gain, solve_filter_dare_n};
 use crate::error::{ModelError, positive};
 use crate::{QuarterCar, Road};
 
@@ -140,10 +140,7 @@ pub fn design_inertial(
     let r = r_std * r_std;
     let sol = solve_filter_dare_n(&d.ad, &c, &qd, r);
     let p = sol.p;
-    let pc = p * c.transpose();
-    let s = (c * pc)[(0, 0)] + r;
-    let gain = pc / s;
-    let posterior = (Matrix6::identity() - gain * c) * p;
+    let (gain, posterior) = filter_gain(&p, &c, r);
     Ok(InertialDesign {
         speed,
         sample_rate_hz: fs,
@@ -152,7 +149,7 @@ pub fn design_inertial(
         c,
         gain,
         prior: p,
-        posterior: 0.5 * (posterior + posterior.transpose()),
+        posterior,
         status: sol.status,
         residual: sol.residual,
     })

@@ -15,7 +15,7 @@
 use nalgebra::RowSVector;
 
 use super::discretize::discretize;
-use super::riccati::{RiccatiStatus, solve_filter_dare};
+use super::riccati::{RiccatiStatus, filter_gain, solve_filter_dare};
 use crate::error::{ModelError, positive};
 use crate::state_space::{CarPlant, Matrix5, Vector5};
 use crate::{QuarterCar, Road};
@@ -98,10 +98,7 @@ pub fn design_kalman(
     let r = r_std * r_std;
     let sol = solve_filter_dare(&d.ad, &c, &d.qd, r);
     let p = sol.p;
-    let pc = p * c.transpose();
-    let s = (c * pc)[(0, 0)] + r;
-    let gain = pc / s;
-    let posterior = (Matrix5::identity() - gain * c) * p;
+    let (gain, posterior) = filter_gain(&p, &c, r);
     Ok(KalmanDesign {
         speed,
         sample_rate_hz: fs,
@@ -110,7 +107,7 @@ pub fn design_kalman(
         c,
         gain,
         prior: p,
-        posterior: 0.5 * (posterior + posterior.transpose()),
+        posterior,
         status: sol.status,
         residual: sol.residual,
     })

@@ -20,4 +20,6 @@ mod riccati;
 pub use discretize::{Discretized, discretize, discretize_n};
 pub use inertial::{InertialDesign, InertialNoise, Matrix6, Vector6, design_inertial};
 pub use kalman::{KalmanDesign, KalmanNoise, design_kalman};
-pub use riccati::{RiccatiSolution, RiccatiStatus, solve_filter_dare, solve_filter_dare_n};
+pub use riccati::{
+    RiccatiSolution, RiccatiStatus, filter_gain, solve_filter_dare, solve_filter_dare_n,
+};

@@ -48,6 +48,20 @@ pub struct RiccatiSolution<const N: usize = 5> {
     pub residual: f64,
 }
 
+/// The steady-state filter gain `L = P C^T / (C P C^T + r)` for the a-priori covariance `p`, and
+/// the a-posteriori covariance `(I - L C) P`, symmetrised.
+pub fn filter_gain<const N: usize>(
+    p: &SMatrix<f64, N, N>,
+    c: &RowSVector<f64, N>,
+    r: f64,
+) -> (nalgebra::SVector<f64, N>, SMatrix<f64, N, N>) {
+    let pc = p * c.transpose();
+    let s = (c * pc)[(0, 0)] + r;
+    let gain = pc / s;
+    let posterior = (SMatrix::<f64, N, N>::identity() - gain * c) * p;
+    (gain, 0.5 * (posterior + posterior.transpose()))
+}
+
 /// The right-hand side of the DARE at `p`.
 fn dare_map<const N: usize>(
     ad: &SMatrix<f64, N, N>,
