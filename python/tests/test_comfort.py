@@ -77,3 +77,17 @@ def test_bad_input_is_typed() -> None:
     with pytest.raises(sa.ParameterError, match="a_w"):
         sa.comfort_class(float("nan"))
     assert issubclass(sa.UnknownNameError, ValueError)
+
+
+def test_paper_report_lists_iso_comfort() -> None:
+    from semiactive.cli.commands import comfort_lines
+
+    s = sa.schedule(roads=["asphalt"])
+    lines = comfort_lines(s)
+    row = next(line for line in lines if line.startswith("asphalt"))
+    values = [float(x) for x in row.split()[1:6]]
+    car, road = sa.QuarterCar(), sa.Road.asphalt()
+    c = s.cells[0][0]
+    assert values[0] == pytest.approx(math.sqrt(sa.weighted_accel_variance(car, road, 20.0, c.c1, c.c2)), abs=5e-4)
+    assert values[4] == pytest.approx(math.sqrt(sa.weighted_accel_variance(car, road, 20.0, 1500.0, 0.0)), abs=5e-4)
+    assert row.endswith(sa.comfort_class(values[4]))

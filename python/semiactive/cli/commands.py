@@ -85,6 +85,33 @@ def schedule_table(sched: Any) -> str:
     return "\n".join(lines)
 
 
+def comfort_lines(sched: Any, passive_c: float = 1500.0) -> List[str]:
+    """ISO 2631-1 comfort of each cell held on its whole road: the W_k-weighted RMS body
+    acceleration a_w [m/s^2] (closed form, full band) and the Annex C class, with a passive
+    damper of ``passive_c`` Ns/m for reference."""
+    from semiactive import comfort_class, weighted_accel_variance
+
+    speed = sched.settings.speed
+    lines = [
+        f"ISO 2631-1 comfort at {speed:g} m/s: a_w [m/s^2] (W_k, full band) of each band's cell "
+        f"held on the whole road; passive {passive_c:g} Ns/m for reference",
+        "",
+    ]
+    bands = [_band_label(b) for b in sched.bands]
+    head = f"{'road':<9} " + " ".join(f"{b:>10}" for b in bands) + f" {'passive':>10}  class of the passive"
+    lines += [head, "-" * len(head)]
+    for (name, road), row in zip(sched.roads, sched.cells):
+        cells = []
+        for c in row:
+            if c.c1 > 0.0 or c.c2 > 0.0:
+                cells.append(f"{weighted_accel_variance(sched.car, road, speed, c.c1, c.c2) ** 0.5:>10.3f}")
+            else:
+                cells.append(f"{'-':>10}")
+        a_p = weighted_accel_variance(sched.car, road, speed, passive_c, 0.0) ** 0.5
+        lines.append(f"{name:<9} " + " ".join(cells) + f" {a_p:>10.3f}  {comfort_class(a_p)}")
+    return lines
+
+
 def _settings_line(sched: Any) -> str:
     st = sched.settings
     off = f" + {st.c_off:g} Ns/m x RMS(v_rel)" if st.c_off else ""
@@ -119,6 +146,7 @@ def paper(args: argparse.Namespace) -> int:
                 f"{name:<9} {_band_label(sched.bands[j]):<9} {pc1} {pc2} {cell.c1:9.1f} "
                 f"{cell.c2:9.1f}  {cell.status}{violated}"
             )
+    lines += ["", *comfort_lines(sched)]
     text = "\n".join(lines)
     print(text)
     _write_text(out / "table4.txt", text + "\n")
