@@ -22,6 +22,16 @@ fn row(xs: &[f32]) -> String {
     format!("[{}]", items.join(", "))
 }
 
+/// The `ad` and `bd` fields of a tabulated model node.
+fn model_rows<const N: usize>(s: &mut String, ad: &[[f32; N]; N], bd: &[f32; N]) {
+    s.push_str("            ad: [\n");
+    for r in ad {
+        let _ = writeln!(s, "                {},", row(r));
+    }
+    s.push_str("            ],\n");
+    let _ = writeln!(s, "            bd: {},", row(bd));
+}
+
 impl KalmanTable {
     /// Rust source defining `pub const <const_name>: <crate_path>::KalmanTable`.
     ///
@@ -44,12 +54,7 @@ impl KalmanTable {
         s.push_str("    nodes: [\n");
         for n in &self.nodes {
             let _ = writeln!(s, "        {p}::KalmanNode {{");
-            s.push_str("            ad: [\n");
-            for r in &n.ad {
-                let _ = writeln!(s, "                {},", row(r));
-            }
-            s.push_str("            ],\n");
-            let _ = writeln!(s, "            bd: {},", row(&n.bd));
+            model_rows(&mut s, &n.ad, &n.bd);
             let _ = writeln!(s, "            gain: {},", row(&n.gain));
             s.push_str("        },\n");
         }
@@ -83,12 +88,7 @@ impl InertialTable {
         s.push_str("    nodes: [\n");
         for n in &self.nodes {
             let _ = writeln!(s, "        {p}::InertialNode {{");
-            s.push_str("            ad: [\n");
-            for r in &n.ad {
-                let _ = writeln!(s, "                {},", row(r));
-            }
-            s.push_str("            ],\n");
-            let _ = writeln!(s, "            bd: {},", row(&n.bd));
+            model_rows(&mut s, &n.ad, &n.bd);
             s.push_str("            gains: [\n");
             for g in &n.gains {
                 let _ = writeln!(s, "                {},", row(g));

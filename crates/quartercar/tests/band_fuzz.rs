@@ -176,7 +176,8 @@ fn open_band_of_a_lightly_damped_car_matches_extended_precision() {
     // c1 = 1.6 Ns/m on a 34 kg body under a 28 t wheel: the open band [0.0106 Hz, inf) was an
     // InaccurateBand error; as the full band less [0, f1) it is within rounding of the value
     // evaluated with 40-digit arithmetic (mpmath: Åström's table for the full band on the exact
-    // coefficients, minus mpmath's quadrature of [0, f1)): 0.06629854849534823531. The oracle
+    // coefficients, minus mpmath's quadrature of [0, f1);
+    // `scripts/extended_precision_references.py`): 0.06629854849534823531. The oracle
     // of these tests is 4.1e-9 off here.
     let c = case(
         34.34316174123026,

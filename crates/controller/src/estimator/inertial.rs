@@ -29,7 +29,8 @@
 //! large offset, such as gravity left in the signal, is so removed at once instead of by the
 //! slow bias dynamics.
 
-use crate::error::{ConfigError, check_increasing, check_range};
+use super::speed_table::{check_speeds, model_step, nearest};
+use crate::error::{ConfigError, check_range};
 
 /// Number of speeds at which the inertial filter is tabulated.
 pub const INERTIAL_NODES: usize = super::KALMAN_NODES;
@@ -127,10 +128,7 @@ impl InertialTable {
     /// # Errors
     /// [`ConfigError`] naming `inertial.speeds`, `inertial.stage_samples` or `inertial.nodes`.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        check_increasing("inertial.speeds", &self.speeds)?;
-        if self.speeds.first().is_some_and(|&v| v < 0.0) {
-            return Err(ConfigError::OutOfRange { field: "inertial.speeds" });
-        }
+        check_speeds("inertial.speeds", &self.speeds)?;
         let ends = &self.stage_samples;
         if ends.iter().zip(ends.iter().skip(1)).any(|(a, b)| a > b) {
             return Err(ConfigError::OutOfRange { field: "inertial.stage_samples" });
@@ -149,16 +147,7 @@ impl InertialTable {
 
     /// The node whose speed is nearest `speed` `m/s` (the first one for NaN).
     pub fn node(&self, speed: f32) -> &InertialNode {
-        let mut best = &self.nodes[0];
-        let mut best_d = f32::INFINITY;
-        for (&v, node) in self.speeds.iter().zip(self.nodes.iter()) {
-            let d = (v - speed).abs();
-            if d < best_d {
-                best_d = d;
-                best = node;
-            }
-        }
-        best
+        nearest(&self.speeds, &self.nodes, speed).unwrap_or(&self.nodes[0])
     }
 
     /// One sample at `speed` `m/s` with the measured acceleration `accel` `m/s^2` and relative
@@ -191,15 +180,10 @@ impl InertialTable {
         }
         let u = 0.5 * (state.last_accel + accel);
         state.last_accel = accel;
-        let x = state.x;
-        let mut next = [0.0_f32; 6];
-        for ((n, row), &b) in next.iter_mut().zip(node.ad.iter()).zip(node.bd.iter()) {
-            let mut acc = b * u;
-            for (&a, &xj) in row.iter().zip(x.iter()) {
-                acc += a * xj;
-            }
-            *n = acc;
-        }
+        let Some(mut next) = model_step(&node.ad, &node.bd, &state.x, u) else {
+            *state = InertialState { samples: state.samples, ..InertialState::default() };
+            return 0.0;
+        };
         let innovation = y - (next[0] - next[2]);
         let mut finite = true;
         for (xi, &li) in next.iter_mut().zip(gain.iter()) {

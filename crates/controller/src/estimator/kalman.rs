@@ -14,7 +14,8 @@
 //! depend on speed through the road pole `-a v`, so they are tabulated at [`KALMAN_NODES`]
 //! speeds and the node nearest the present speed is used.
 
-use crate::error::{ConfigError, check_increasing, check_range};
+use super::speed_table::{check_speeds, model_step, nearest};
+use crate::error::{ConfigError, check_range};
 
 /// Number of speeds at which the Kalman filter is tabulated.
 pub const KALMAN_NODES: usize = 8;
@@ -72,10 +73,7 @@ impl KalmanTable {
     /// # Errors
     /// [`ConfigError`] naming `kalman.speeds` or `kalman.nodes`.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        check_increasing("kalman.speeds", &self.speeds)?;
-        if self.speeds.first().is_some_and(|&v| v < 0.0) {
-            return Err(ConfigError::OutOfRange { field: "kalman.speeds" });
-        }
+        check_speeds("kalman.speeds", &self.speeds)?;
         for n in &self.nodes {
             let all = n.ad.iter().flatten().chain(n.bd.iter()).chain(n.gain.iter());
             for &x in all {
@@ -87,16 +85,7 @@ impl KalmanTable {
 
     /// The node whose speed is nearest `speed` `m/s` (the first one for NaN).
     pub fn node(&self, speed: f32) -> &KalmanNode {
-        let mut best = &self.nodes[0];
-        let mut best_d = f32::INFINITY;
-        for (&v, node) in self.speeds.iter().zip(self.nodes.iter()) {
-            let d = (v - speed).abs();
-            if d < best_d {
-                best_d = d;
-                best = node;
-            }
-        }
-        best
+        nearest(&self.speeds, &self.nodes, speed).unwrap_or(&self.nodes[0])
     }
 
     /// Measurement update with the relative displacement `y` `m`; returns the innovation `m`.
@@ -115,18 +104,7 @@ impl KalmanTable {
     /// estimate.
     #[inline]
     pub fn predict(node: &KalmanNode, state: &mut KalmanState, u: f32) {
-        let x = state.x;
-        let mut next = [0.0_f32; 5];
-        let mut finite = true;
-        for ((n, row), &b) in next.iter_mut().zip(node.ad.iter()).zip(node.bd.iter()) {
-            let mut acc = b * u;
-            for (&a, &xj) in row.iter().zip(x.iter()) {
-                acc += a * xj;
-            }
-            finite &= acc.is_finite();
-            *n = acc;
-        }
-        state.x = if finite { next } else { [0.0; 5] };
+        state.x = model_step(&node.ad, &node.bd, &state.x, u).unwrap_or([0.0; 5]);
     }
 }
 

@@ -14,6 +14,7 @@ mod kalman;
 mod rate_limit;
 mod road_class;
 mod selector;
+mod speed_table;
 
 pub use accel_fusion::{AccelFusion, AccelFusionState};
 pub use band::{BandDetector, BandDetectorState};

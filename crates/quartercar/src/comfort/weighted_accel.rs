@@ -16,7 +16,7 @@
 
 use core::f64::consts::PI;
 
-use super::weighting::Weighting;
+use super::weighting::{Weighting, multiply};
 use crate::band::Band;
 use crate::damping::Damping;
 use crate::error::{ModelError, positive};
@@ -45,8 +45,8 @@ fn polynomials<T: Scalar>(
     let w = weighting.filter();
     let lift = |p: &[f64]| p.iter().map(|&x| T::from(x)).collect::<Vec<T>>();
     let num_acc = c.num[Output::SprungAccel.index()].map(|x| x * gain);
-    let p = multiply_t(&num_acc, &lift(&w.num));
-    let q = multiply_t(&multiply_t(&c.den, &[T::from(pole), T::from(1.0)]), &lift(&w.den));
+    let p = multiply(&num_acc, &lift(&w.num));
+    let q = multiply(&multiply(&c.den, &[T::from(pole), T::from(1.0)]), &lift(&w.den));
     let scale = |v: Vec<T>| {
         let mut f = 1.0;
         v.into_iter()
@@ -58,17 +58,6 @@ fn polynomials<T: Scalar>(
             .collect::<Vec<T>>()
     };
     (scale(p), scale(q))
-}
-
-/// Product of two ascending polynomials over any scalar.
-fn multiply_t<T: Scalar>(a: &[T], b: &[T]) -> Vec<T> {
-    let mut out = vec![T::from(0.0); a.len() + b.len() - 1];
-    for (i, &x) in a.iter().enumerate() {
-        for (j, &y) in b.iter().enumerate() {
-            out[i + j] += x * y;
-        }
-    }
-    out
 }
 
 fn check(speed: f64) -> Result<(), ModelError> {

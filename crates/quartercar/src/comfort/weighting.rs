@@ -20,6 +20,8 @@ use core::f64::consts::{PI, SQRT_2};
 
 use nalgebra::Complex;
 
+use crate::scalar::Arithmetic;
+
 /// An ISO 2631-1 frequency weighting.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Weighting {
@@ -38,9 +40,12 @@ pub struct WeightingFilter {
     pub den: Vec<f64>,
 }
 
-/// Product of two ascending polynomials.
-fn multiply(a: &[f64], b: &[f64]) -> Vec<f64> {
-    let mut out = vec![0.0; a.len() + b.len() - 1];
+/// Product of two ascending polynomials over any scalar (empty if either is).
+pub(super) fn multiply<T: Arithmetic>(a: &[T], b: &[T]) -> Vec<T> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![T::from(0.0); a.len() + b.len() - 1];
     for (i, &x) in a.iter().enumerate() {
         for (j, &y) in b.iter().enumerate() {
             out[i + j] += x * y;

@@ -1,8 +1,9 @@
 //! Six extreme cars (wheel-to-body mass ratios of 180 to 36 000, tyres down to 3.7 N/m) whose
 //! full-band variances the accuracy sweep (`examples/band_accuracy.rs`) found more than 1e-9
 //! from the oracle with the `f64` closed form alone, with their variances evaluated in 60-digit
-//! arithmetic (mpmath: Åström's table on the exact rational coefficients from the same binary
-//! inputs). Shared by `tests/full_band_extreme.rs` and `examples/full_band_probe.rs`.
+//! arithmetic (`scripts/extended_precision_references.py`, mpmath: Åström's table on the exact
+//! rational coefficients from the same binary inputs). Shared by `tests/full_band_extreme.rs`
+//! and `examples/full_band_probe.rs`.
 
 /// One car, road, speed and damping with its exact variances.
 pub struct Case {
