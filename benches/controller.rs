@@ -52,8 +52,8 @@ fn bench(c: &mut Criterion) {
     });
     assert!(!state.fail_safe(), "the benchmark must time the normal path");
 
-    // the same stream with a body accelerometer: the inertial filter (the design's default) runs
-    // every step
+    // the same stream with a body accelerometer: the inertial filter and the mixed skyhook-ADD
+    // law (the design's defaults) run every step
     let with_accel: Vec<Measurement> = stream
         .iter()
         .enumerate()
@@ -93,6 +93,25 @@ fn bench(c: &mut Criterion) {
             k += 1;
             let m = Measurement { timestamp_us: (k as u32).wrapping_mul(1000), ..*m };
             black_box(complementary.step(&mut state, black_box(&m)))
+        })
+    });
+    assert!(!state.fail_safe(), "the benchmark must time the normal path");
+
+    // ... and the scheduled law alone (no ADD region) with the inertial filter
+    let mut settings = *config.settings();
+    settings.add_crossover_hz = 0.0;
+    let scheduled_only = Config::new(&settings).unwrap();
+    let mut state = State::new();
+    for m in with_accel.iter().take(5000) {
+        scheduled_only.step(&mut state, m);
+    }
+    let mut k = 5000usize;
+    c.bench_function("controller step, body accelerometer, no ADD", |b| {
+        b.iter(|| {
+            let m = &with_accel[k & (with_accel.len() - 1)];
+            k += 1;
+            let m = Measurement { timestamp_us: (k as u32).wrapping_mul(1000), ..*m };
+            black_box(scheduled_only.step(&mut state, black_box(&m)))
         })
     });
     assert!(!state.fail_safe(), "the benchmark must time the normal path");

@@ -42,8 +42,10 @@ fn panic(_: &PanicInfo) -> ! {
 /// The reset handler: configuration, then the control loop.
 #[unsafe(no_mangle)]
 pub extern "C" fn Reset() -> ! {
-    let settings =
+    let mut settings =
         Settings::new(SCHEDULE, tables::KALMAN, tables::ROAD_RMS).with_inertial(tables::INERTIAL);
+    settings.add_crossover_hz = tables::ADD_CROSSOVER_HZ;
+    settings.add_damping = tables::ADD_DAMPING;
     let Ok(config) = Config::new(&settings) else {
         // an invalid embedded design: signal it and stop (a real product would use the damper's
         // fail-safe current in hardware)

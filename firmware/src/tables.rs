@@ -280,3 +280,9 @@ pub const ROAD_RMS: semiactive_controller::RoadRmsTable<3> = semiactive_controll
         [0.0029144792_f32, 0.0055016116_f32, 0.01445122_f32],
     ],
 };
+
+/// Crossover of the mixed skyhook-ADD law `Hz` (`Settings::add_crossover_hz`).
+pub const ADD_CROSSOVER_HZ: f32 = 2.0;
+
+/// Hard slope of the ADD region `Ns/m` (`Settings::add_damping`).
+pub const ADD_DAMPING: f32 = 7538.3945;

@@ -39,7 +39,7 @@ RUN_LABELS: Dict[str, str] = {
     "d_damper": "(d) + damper map and lag",
     "e_estimators": "(e) + estimators",
     "f_product": "(f) + detection: the product",
-    "f_product_weighted": "(f') product, detector weighted [1, 1, 1, 3]",
+    "f_product_weighted": "(f') product, detector weighted [1, 1, 1, 4]",
     "passive_best": "passive, best road holding",
     "skyhook_on_off": "on-off skyhook",
     "groundhook": "on-off groundhook",
@@ -195,7 +195,9 @@ def loss_chain(
         segments: ``(road, speed [m/s], duration [s])`` tuples or dicts (as for
             :func:`semiactive.simulate`, without harmonics); default
             :data:`LOSS_CHAIN_SEGMENTS`. At most 3600 s in all.
-        schedule: a 3 roads x 4 bands schedule; None optimises the paper's.
+        schedule: a 3 roads x 4 bands schedule; None optimises the paper's for ``damper``
+            (``semiactive.schedule(car, damper=damper)``: coefficients bounded by its hardest
+            slope).
         car: the vehicle (paper Table 1 if None).
         damper: the semi-active damper (``Damper.mr_default()`` if None).
         sensors: ``"default"`` (relative displacement with 0.1 mm noise and a body
@@ -222,7 +224,7 @@ def loss_chain(
     if schedule is None:
         from semiactive.damping import schedule as optimise
 
-        schedule = optimise(car)
+        schedule = optimise(car, damper=damper)
     raw = loss_chain_run(
         car, [(r, v, d) for _, r, v, d, _, _ in segs], schedule, damper, noise, accel, int(seed),
         bool(baselines), float(warm_up),

@@ -75,6 +75,7 @@ def schedule(
     objective: Optional[str] = None,
     constraints: Optional[Sequence[str]] = None,
     progress: Union[None, bool, Callable[[int, int], Any]] = None,
+    damper: Optional[Any] = None,
     **overrides: Any,
 ) -> DampingSchedule:
     """The optimal damping of every road (rows) and band (columns).
@@ -89,6 +90,13 @@ def schedule(
             paper's per band, see :func:`paper_policy`).
         progress: True shows a progress line on stderr; a callable is called as
             ``progress(done, total)`` after each cell.
+        damper: a :class:`semiactive.Damper`: the schedule for that damper, the coefficients
+            bounded by its hardest equivalent slope instead of the paper's 4000 Ns/m
+            (``c_max``, ``damper_c_min`` and ``damper_c_max`` from its
+            ``dissipative_range``, as Rust's ``DampingSettings::for_damper``; explicit
+            ``overrides`` win). The closed loop's default: with the default MR damper it gains
+            20-24 % comfort at equal road holding against about 19 % at 4000
+            (``docs/closed-loop.md``).
         **overrides: any field of :class:`DampingSettings` (``fd_max``, ``fd_min``, ``c_off``,
             ``c_max``, ``constraint_rms``, ``seed_grid``, ``starts``, ...), applied on top of
             ``settings``; fd_max=inf switches (23) off, fd_min=0 with c_off=0 switches (24) off.
@@ -102,6 +110,12 @@ def schedule(
         KeyboardInterrupt.
     """
     pairs = normalise_roads(roads)
+    if damper is not None:
+        if not hasattr(damper, "dissipative_range"):
+            raise TypeError(f"damper must be a semiactive.Damper, got {damper!r}")
+        c_min, c_max = damper.dissipative_range
+        for key, value in (("c_max", c_max), ("damper_c_min", c_min), ("damper_c_max", c_max)):
+            overrides.setdefault(key, value)
     if speed is not None:
         overrides["speed"] = speed
     callback: Optional[Callable[[int, int], Any]]

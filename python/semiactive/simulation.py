@@ -138,7 +138,9 @@ def simulate(
             optionally ``harmonic_amplitude`` [m] and ``harmonic_wavelength`` [m] (a periodic
             feature); road is a preset name or a Road. Default :data:`DEFAULT_SEGMENTS`.
         schedule: the controller's schedule (3 roads x 4 bands tiling [0, inf)); None optimises
-            the paper's (``semiactive.schedule(car)``). Only used by the controller law.
+            the paper's (``semiactive.schedule(car)``; with ``damper`` or ``sensors`` or a
+            semi-active law, ``semiactive.schedule(car, damper=damper)``, bounded by the damper's
+            hardest slope). Used by the controller and the scheduled laws.
         car: the vehicle (paper Table 1 if None).
         law: ``"controller"`` (the scheduled controller and MR damper), ``"linear"``
             (``u = c1 (zs' - zu') + c2 zs'``, an ideal actuator), or a semi-active law run
@@ -179,7 +181,8 @@ def simulate(
     if (law in ("controller",) or policy) and schedule is None:
         from semiactive.damping import schedule as optimise
 
-        schedule = optimise(car)
+        # the closed loop with the user's damper: the schedule bounded by its hardest slope
+        schedule = optimise(car, damper=(Damper.mr_default() if damper is None else damper) if policy else None)
     if policy:
         from semiactive.closed_loop import _sensors
 

@@ -338,3 +338,22 @@ def test_bad_c_off_names_it(c_off: float) -> None:
             call()
     with pytest.raises(TypeError):
         sa.optimize_band(CAR, ASPHALT, 20.0, (4.0, 8.0), None, 2000.0, 100.0, 4000.0, "full", None, 7, 3, 5.0)  # type: ignore[misc]
+
+
+def test_schedule_for_a_damper_is_bounded_by_its_hardest_slope(paper_schedule) -> None:  # type: ignore[no-untyped-def]
+    d = sa.Damper.mr_default()
+    c_min, c_max = d.dissipative_range
+    assert 5000.0 < c_max < 10000.0
+    s = sa.schedule(damper=d)
+    # the bound moved from the paper's 4000 Ns/m to the damper's slope, and some cell uses it
+    assert float(np.max(s.c2)) <= c_max * (1 + 1e-9) and float(np.max(s.c1)) <= c_max * (1 + 1e-9)
+    assert float(np.max(s.c2)) > 4000.0 + 1.0
+    assert float(np.max(paper_schedule.c2)) <= 4000.0 + 1e-6
+    # an explicit override wins over the damper's range
+    capped = sa.schedule(damper=d, c_max=5000.0)
+    assert float(np.max(capped.c2)) <= 5000.0 + 1e-6
+    # a softer damper gives a lower bound
+    soft = sa.schedule(damper=sa.Damper.viscous(300.0, 3000.0))
+    assert float(np.max(soft.c2)) <= 3000.0 + 1e-6
+    with pytest.raises(TypeError, match="damper must be a semiactive.Damper"):
+        sa.schedule(damper="mr")

@@ -140,6 +140,13 @@ def test_losses_command_writes_table_csv_and_figure(tmp_path: Path, capsys: Any)
     rows = (out / "losses.csv").read_text().splitlines()
     assert rows[0].startswith("drive,name,accel_rms") and len(rows) == 1 + 4 * 7
     assert (out / "losses.png").stat().st_size > 10_000
+    # the schedule is the damper's (bounded by its hardest slope) unless --c-max sets the bound
+    assert "(the damper's hardest slope)" in text and "c1, c2 <= 7538 Ns/m" in text
+    own = tmp_path / "own"
+    assert main(["losses", "--out", str(own), "--seconds", "10", "--no-baselines", "--quiet", "--c-max", "4000"]) == 0
+    own_text = (own / "losses.md").read_text()
+    assert "c1, c2 <= 4000 Ns/m (c_max of the settings), largest c2 4000 Ns/m" in own_text
+    capsys.readouterr()
     assert main(["losses", "--out", str(out), "--seconds", "1e9", "--quiet"]) == 1
     assert "--seconds" in capsys.readouterr().err
     bad = tmp_path / "bad.csv"

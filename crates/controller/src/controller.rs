@@ -26,7 +26,9 @@ use crate::estimator::{
     RateLimiterState, RoadClassifier, RoadClassifierState, RoadRmsTable,
 };
 use crate::fail_safe::{FailSafeState, SensorLimits, fault};
-use crate::force_law::{ClipLaw, clipped_force_on, semi_active_force_on};
+use crate::force_law::{
+    ClipLaw, add_force_on, clipped_force_on, in_add_region, semi_active_force_on,
+};
 use crate::pwm::PwmDriver;
 use crate::schedule::{MAX_DAMPING, Schedule};
 
@@ -59,6 +61,9 @@ impl Flags {
     pub const ROAD_CHANGED: u16 = 1 << 9;
     /// The band changed at this sample.
     pub const BAND_CHANGED: u16 = 1 << 10;
+    /// The force came from the ADD region of the mixed skyhook-ADD law
+    /// ([`Settings::add_crossover_hz`]).
+    pub const ADD_REGION: u16 = 1 << 11;
 
     /// `true` if every bit of `bits` is set.
     pub const fn contains(self, bits: u16) -> bool {
@@ -171,6 +176,31 @@ pub struct Settings<const ROADS: usize, const BANDS: usize> {
     /// Eq. (6)'s least damping `c_min` `Ns/m` (default 0: the passive branch gives the damper's
     /// own off-state force, eq. 7's lower limit; only used by [`ClipLaw::Eq6`]).
     pub c_min: f32,
+    /// Crossover `f_c` `Hz` of the mixed skyhook-ADD law, in `[0, sample_rate_hz / 2]`; 0 (the
+    /// default of [`Settings::new`]) switches it off. With a body accelerometer, where the
+    /// estimated body acceleration dominates the body velocity at the crossover,
+    /// `zs''^2 > (2 pi f_c)^2 zs'^2` ([`crate::force_law::in_add_region`]), the damper is set
+    /// hard when `zs'' v_rel > 0` and soft otherwise (the acceleration-driven damper, Savaresi and
+    /// Spelta 2007); elsewhere the scheduled law `clip_law` applies. Without an accelerometer
+    /// the scheduled law applies everywhere. The offline design's default is 2 Hz: on the
+    /// paper's roads with the default 15 ms MR damper it measured the better product
+    /// (`docs/closed-loop.md`, "The product's defaults").
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub add_crossover_hz: f32,
+    /// The ADD law's hard viscous slope `Ns/m` in `[0, 1e6]` (used when `add_crossover_hz > 0`;
+    /// default of [`Settings::new`]: the default map's equivalent hardest slope,
+    /// [`DefaultDamperMap::equivalent_damping`] at its largest current; the offline design sets
+    /// it from the damper it is given).
+    #[cfg_attr(feature = "serde", serde(default = "default_add_damping"))]
+    pub add_damping: f32,
+    /// Time constant `s` of a first-order low-pass on the current command, in `[0, 1]`; 0 (the
+    /// default of [`Settings::new`]) switches it off. The ADD law switches the damper between
+    /// hard and soft on the sign of `zs'' v_rel`, and the body acceleration jumps with the
+    /// force: with a damper much faster than the controller's period allows, the command then
+    /// chatters at the sample rate. The offline design sets it to bring a fast damper's
+    /// response up to a floor (`semiactive_design::controller_design::DesignOptions`).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub command_smoothing_s: f32,
     /// Low-pass corner of the relative-velocity differentiator `Hz` (default 50).
     pub velocity_cutoff_hz: f32,
     /// Which relative-velocity estimate drives the force law (default: the Kalman filter's).
@@ -236,6 +266,9 @@ impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
             driver: PwmDriver::DEFAULT,
             clip_law: ClipLaw::Eq6,
             c_min: 0.0,
+            add_crossover_hz: 0.0,
+            add_damping: default_add_damping(),
+            command_smoothing_s: 0.0,
             velocity_cutoff_hz: 50.0,
             rel_velocity_source: RelVelocitySource::Kalman,
             accel_crossover_hz: 0.1,
@@ -269,6 +302,13 @@ impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
     }
 }
 
+/// The default map's equivalent hardest slope `Ns/m` (the default of
+/// [`Settings::add_damping`]).
+pub fn default_add_damping() -> f32 {
+    let m = DefaultDamperMap::mr_default();
+    m.equivalent_damping(m.max_current())
+}
+
 /// The default weights of the band detector's energies: 1, and 3 for the top band.
 ///
 /// The detector compares the energy of the estimated relative velocity per band; on the paper's
@@ -281,6 +321,14 @@ impl<const ROADS: usize, const BANDS: usize> Settings<ROADS, BANDS> {
 /// concrete / rough / mixed: W = 1: 5.6 / 3.2 / -1.0 / -0.9 %; W = 2: 12.0 / 10.1 / 7.6 / 7.5 %;
 /// W = 3: 14.6 / 14.2 / 12.7 / 12.4 %; W = 4: 14.6 / 14.5 / 13.2 / 12.7 %. A calibration on
 /// those roads, not a law: a car or a road of other spectra may want other weights.
+///
+/// Those figures are for the scheduled law alone on the paper's 4000 Ns/m bound, which is what
+/// a car without a body accelerometer still runs. With the accelerometer the product's mixed
+/// skyhook-ADD law on the schedule bounded by the damper's hardest slope is less sensitive and
+/// prefers the unweighted detector slightly: 21.2 / 23.2 / 24.5 / 23.4 % with W = 1 against
+/// 20.4 / 22.1 / 24.1 / 23.3 % with W = 3 (`... loss_chain -- 200 nobase cmax=7538.3945
+/// w=1:1:1:W`), while without it W = 1 costs 2-6 points (`... paper cmax=4000`: 8.8 / 8.2 /
+/// 5.3 / 5.9 % against 10.7 / 12.2 / 10.8 / 10.3 %); one default serves both.
 pub fn default_band_weights<const BANDS: usize>() -> [f32; BANDS] {
     let mut w = [1.0; BANDS];
     if let (true, Some(top)) = (BANDS > 1, w.last_mut()) {
@@ -298,6 +346,8 @@ pub struct Config<const ROADS: usize, const BANDS: usize> {
     band: BandDetector<BANDS>,
     limiter: RateLimiter,
     accel: AccelFusion,
+    add_alpha_sq: f32,
+    command_gain: f32,
 }
 
 /// The sample rates `Hz` a [`Config`] accepts: `[1, 1e6]`.
@@ -320,6 +370,13 @@ impl<const ROADS: usize, const BANDS: usize> Config<ROADS, BANDS> {
             s.inertial.validate()?;
         }
         check_range("c_min", s.c_min, 0.0, MAX_DAMPING)?;
+        let f_add = check_range("add_crossover_hz", s.add_crossover_hz, 0.0, 0.5 * fs)?;
+        let add_alpha = 2.0 * core::f32::consts::PI * f_add;
+        check_range("add_damping", s.add_damping, 0.0, MAX_DAMPING)?;
+        let smoothing = check_range("command_smoothing_s", s.command_smoothing_s, 0.0, 1.0)?;
+        // the low-pass's gain per sample, 1 - exp(-T / tau) (1: no smoothing)
+        let command_gain =
+            if smoothing > 0.0 { 1.0 - libm::expf(-1.0 / (fs * smoothing)) } else { 1.0 };
         s.limits.validate((damper.min_current(), damper.max_current()))?;
         check_positive("driver.supply_voltage", s.driver.max_current())?;
         let road = RoadClassifier::new(
@@ -346,6 +403,8 @@ impl<const ROADS: usize, const BANDS: usize> Config<ROADS, BANDS> {
             band,
             limiter: RateLimiter::new("damping_rate", s.damping_rate, fs)?,
             accel: AccelFusion::new(s.accel_crossover_hz, s.accel_damping, fs)?,
+            add_alpha_sq: add_alpha * add_alpha,
+            command_gain,
         })
     }
 
@@ -373,6 +432,8 @@ pub struct State<const BANDS: usize> {
     accel: AccelFusionState,
     inertial: InertialState,
     last_rel_velocity: f32,
+    /// The smoothed current command `A` (`None` until the first command).
+    current: Option<f32>,
 }
 
 impl<const BANDS: usize> State<BANDS> {
@@ -435,16 +496,21 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
         let v = m.speed;
         let node = s.kalman.node(v);
         KalmanTable::correct(node, &mut state.kalman, x);
-        let v_body = match (m.body_accel, s.accel_estimator) {
-            (Some(a), AccelEstimator::Inertial) => s.inertial.update(&mut state.inertial, v, a, x),
+        // the body velocity, and the body acceleration net of the estimated bias
+        let (v_body, body_accel) = match (m.body_accel, s.accel_estimator) {
+            (Some(a), AccelEstimator::Inertial) => {
+                let vb = s.inertial.update(&mut state.inertial, v, a, x);
+                (vb, Some(a - state.inertial.bias()))
+            }
             (Some(a), AccelEstimator::Complementary) => {
                 let reference = match s.accel_reference {
                     AccelReference::Kalman => state.kalman.body_velocity(),
                     AccelReference::Zero => 0.0,
                 };
-                config.accel.update(&mut state.accel, a, reference)
+                let vb = config.accel.update(&mut state.accel, a, reference);
+                (vb, Some(a - state.accel.bias()))
             }
-            (None, _) => state.kalman.body_velocity(),
+            (None, _) => (state.kalman.body_velocity(), None),
         };
         let v_rel = match s.rel_velocity_source {
             RelVelocitySource::Kalman => state.kalman.relative_velocity(),
@@ -476,9 +542,18 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
                 flags |= Flags::RATE_LIMITED;
             }
             let curve = damper.curve(v_rel);
-            let cmd = match s.clip_law {
-                ClipLaw::Clipped => clipped_force_on(&curve, c1, c2, v_rel, v_body),
-                ClipLaw::Eq6 => semi_active_force_on(&curve, c1, c2, s.c_min, v_rel, v_body),
+            let add = body_accel.filter(|&a| {
+                config.add_alpha_sq > 0.0 && in_add_region(config.add_alpha_sq, a, v_body)
+            });
+            let cmd = match (add, s.clip_law) {
+                (Some(a), _) => {
+                    flags |= Flags::ADD_REGION;
+                    add_force_on(&curve, v_rel, a, s.add_damping)
+                }
+                (None, ClipLaw::Clipped) => clipped_force_on(&curve, c1, c2, v_rel, v_body),
+                (None, ClipLaw::Eq6) => {
+                    semi_active_force_on(&curve, c1, c2, s.c_min, v_rel, v_body)
+                }
             };
             if cmd.passive_branch {
                 flags |= Flags::PASSIVE_BRANCH;
@@ -486,7 +561,14 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
             if cmd.clipped {
                 flags |= Flags::CLIPPED;
             }
-            let current = bounded(curve.current_for(cmd.force), i_min, i_max);
+            let target = bounded(curve.current_for(cmd.force), i_min, i_max);
+            let current = match state.current {
+                Some(c) if c.is_finite() => {
+                    bounded(c + config.command_gain * (target - c), i_min, i_max)
+                }
+                _ => target,
+            };
+            state.current = Some(current);
             let force = curve.force(current);
             KalmanTable::predict(node, &mut state.kalman, force);
             let out = Output {
@@ -519,6 +601,7 @@ pub fn step<const ROADS: usize, const BANDS: usize>(
     // fallback: fixed current
     flags |= Flags::FAIL_SAFE;
     let current = bounded(s.limits.fallback_current, i_min, i_max);
+    state.current = Some(current);
     let v_rel = if state.last_rel_velocity.is_finite() { state.last_rel_velocity } else { 0.0 };
     let body = state.kalman.body_velocity();
     Output {

@@ -262,6 +262,19 @@ impl<const NV: usize, const NI: usize> DamperMap<NV, NI> {
         self.curve(v).force(current)
     }
 
+    /// The equivalent viscous coefficient `Ns/m` of the curve at `current` `A`: the
+    /// least-squares slope `c = sum F(v_k) v_k / sum v_k^2` over 50 evenly spaced velocities
+    /// `v_k = 0.01 k` in `(0, 0.5]` m/s (the range of road-induced relative velocities).
+    pub fn equivalent_damping(&self, current: f32) -> f32 {
+        let (mut fv, mut vv) = (0.0_f64, 0.0_f64);
+        for k in 1..=50_u8 {
+            let v = 0.01 * f64::from(k);
+            fv += f64::from(self.force(v as f32, current)) * v;
+            vv += v * v;
+        }
+        (fv / vv) as f32
+    }
+
     /// `Fd_min(v)`: the force at the smallest current `N` (eq. 7's lower limit in magnitude).
     pub fn min_force(&self, v: f32) -> f32 {
         self.curve(v).min_force()

@@ -108,10 +108,71 @@ pub fn clipped_force_on<const NI: usize>(
     ForceCommand { force, passive_branch: u * v_rel <= 0.0, clipped: force != u }
 }
 
+/// The acceleration-driven-damper (ADD) region of the mixed skyhook-ADD law (Savaresi and
+/// Spelta, "Mixed sky-hook and ADD: approaching the filtering limits of a semi-active
+/// suspension", J. Dyn. Sys., Meas., Control 129 (2007) 382-392): `true` where the body
+/// acceleration dominates its velocity at the crossover `alpha = 2 pi f_c` `rad/s`,
+/// `zs''^2 > alpha^2 zs'^2` (above the crossover, in frequency terms); `alpha_sq = alpha^2`
+/// `1/s^2`. `false` for non-finite input.
+pub fn in_add_region(alpha_sq: f32, body_accel: f32, v_body: f32) -> bool {
+    body_accel * body_accel > alpha_sq * v_body * v_body
+}
+
+/// The ADD force on the damper's force curve at `v_rel`: when `zs'' v_rel > 0` (the damper
+/// force `-F` on the body then opposes the body's acceleration) the hard viscous force
+/// `c_hard v_rel` `N` limited to the damper's range at `v_rel` (`clipped` set if limited),
+/// otherwise the softest force (`passive_branch` set). `c_hard` `Ns/m` is the damper's
+/// equivalent hardest slope in the product ([`crate::DamperMap::equivalent_damping`] at the
+/// largest current): an MR damper's hardest curve, with its yield force, is far harder than that
+/// at small velocities. A non-finite `v_rel` gives zero force.
+pub fn add_force_on<const NI: usize>(
+    curve: &ForceCurve<'_, NI>,
+    v_rel: f32,
+    body_accel: f32,
+    c_hard: f32,
+) -> ForceCommand {
+    if !v_rel.is_finite() {
+        return ForceCommand { force: 0.0, passive_branch: true, clipped: true };
+    }
+    let f_min = curve.min_force();
+    if body_accel * v_rel > 0.0 {
+        let f_max = curve.max_force();
+        let (lo, hi) = if f_min <= f_max { (f_min, f_max) } else { (f_max, f_min) };
+        let u = c_hard * v_rel;
+        let force = if u.is_finite() { u.clamp(lo, hi) } else { f_max };
+        ForceCommand { force, passive_branch: false, clipped: force != u }
+    } else {
+        ForceCommand { force: f_min, passive_branch: true, clipped: false }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::DefaultDamperMap;
+
+    #[test]
+    fn the_add_region_and_force() {
+        let alpha_sq = (2.0 * core::f32::consts::PI * 2.0_f32).powi(2);
+        // at 1 Hz the velocity dominates (acceleration 2 pi f |v|), at 4 Hz the acceleration
+        let v = 0.1;
+        let w1 = 2.0 * core::f32::consts::PI;
+        assert!(!in_add_region(alpha_sq, w1 * v, v));
+        assert!(in_add_region(alpha_sq, 4.0 * w1 * v, v));
+        assert!(!in_add_region(alpha_sq, f32::NAN, v));
+        let m = DefaultDamperMap::mr_default();
+        let c = m.curve(0.2);
+        // the hard side: c_hard v_rel inside the damper's range, else its limit
+        let hard = add_force_on(&c, 0.2, 1.0, 5000.0);
+        assert!(!hard.passive_branch && !hard.clipped && (hard.force - 1000.0).abs() < 1e-3);
+        let top = add_force_on(&c, 0.2, 1.0, 1.0e6);
+        assert!(top.clipped && (top.force - m.max_force(0.2)).abs() < 1e-3);
+        let soft = add_force_on(&c, 0.2, -1.0, 5000.0);
+        assert!(soft.passive_branch && (soft.force - m.min_force(0.2)).abs() < 1e-3);
+        let c = m.curve(-0.2);
+        assert!((add_force_on(&c, -0.2, -1.0, 5000.0).force + 1000.0).abs() < 1e-3);
+        assert_eq!(add_force_on(&c, f32::NAN, 1.0, 5000.0).force, 0.0);
+    }
 
     #[test]
     fn eq6_branches() {

@@ -63,8 +63,8 @@ pub use estimator::{
 };
 pub use fail_safe::SensorLimits;
 pub use force_law::{
-    ClipLaw, ForceCommand, clipped_force_on, semi_active_demand, semi_active_force,
-    semi_active_force_on,
+    ClipLaw, ForceCommand, add_force_on, clipped_force_on, in_add_region, semi_active_demand,
+    semi_active_force, semi_active_force_on,
 };
 pub use pwm::PwmDriver;
 pub use schedule::{

@@ -10,7 +10,8 @@
 use semiactive_controller::{AccelEstimator, ClipLaw, Config};
 use semiactive_design::closed_loop::{
     Damper, Execution, LossChain, LossChainOptions, PassiveCurve, Policy, PolicyLaw, RunResult,
-    SensorSet, Sensors, drive_weights, loss_chain, product_config, product_estimator,
+    SensorSet, Sensors, command_smoothing_for, drive_weights, loss_chain, product_config,
+    product_estimator,
 };
 use semiactive_design::{DampingModel, DampingSchedule, DampingSettings};
 use semiactive_quartercar::simulation::{RoadProfile, RoadSegment, hold_steps, simulate};
@@ -26,7 +27,10 @@ const LABELS: &[(&str, &str)] = &[
         "c_ideal_semi_active",
         "(c) ideal semi-active: (b) clipped to the damper's range, true velocities",
     ),
-    ("d_damper", "(d) + the damper's map, current range, 15 ms lag, 1 kHz sampling"),
+    (
+        "d_damper",
+        "(d) the product's law ((b)'s cell, ADD above 2 Hz) through the damper's map, current range, 15 ms lag, 1 kHz sampling",
+    ),
     ("e_estimators", "(e) + estimators from the default sensors"),
     ("f_product", "(f) + road-class and band detection, dwell, rate limits: the product"),
     ("f_product_weighted", "(f') the product, band detector weighted [1, 1, 1, 4]"),
@@ -78,15 +82,17 @@ fn fixed_cell_gain(
 ) -> f64 {
     let hold = hold_steps(o.sample_rate_hz, o.dt).expect("hold");
     let est = (product_estimator(config), SensorSet::new(Sensors::default(), o.seed ^ 0x5EED_5EED));
+    let alpha_rad_s = 2.0 * std::f64::consts::PI * o.add_crossover_hz;
     let mut law = PolicyLaw::new(
         *car,
-        Policy::Linear { cells: vec![cell] },
+        Policy::LinearAdd { cells: vec![cell], alpha_rad_s },
         Execution::Damper { estimated: true },
         *damper,
         hold,
         Some(est),
         o.warm_up,
-    );
+    )
+    .with_command_smoothing(command_smoothing_for(damper), o.sample_rate_hz);
     let rms = simulate(car, profile, &mut law, &o.simulation_options()).expect("run").rms();
     1.0 - rms[0] / curve.equal_road_holding(rms[5]).accel_rms
 }
@@ -94,9 +100,13 @@ fn fixed_cell_gain(
 fn main() {
     let secs: f64 = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(200.0);
     let car = QuarterCar::default();
-    let schedule = DampingSchedule::paper(&DampingSettings::default()).expect("paper schedule");
-    let table = schedule.to_controller::<3, 4>().expect("3 x 4 schedule");
     let damper = Damper::mr_default();
+    let for_damper = DampingSettings::default().for_damper(damper.dissipative_range());
+    let schedule = DampingSchedule::paper(&for_damper).expect("paper schedule");
+    let table = schedule.to_controller::<3, 4>().expect("3 x 4 schedule");
+    let paper_bound = DampingSchedule::paper(&DampingSettings::default())
+        .and_then(|s| s.to_controller::<3, 4>())
+        .expect("3 x 4 schedule");
     let opts = LossChainOptions::default();
     let drives = [
         ("asphalt, 20 m/s", vec![RoadSegment::new(Road::asphalt(), 20.0, secs)]),
@@ -121,10 +131,15 @@ fn main() {
         opts.sample_rate_hz
     );
     println!(
-        "Car: paper Table 1. Schedule: `DampingSchedule::paper` (default settings). Damper: \
-         `Damper::mr_default()` (soft off-state MR map, equivalent range {c_min:.0}-{c_max:.0} Ns/m, \
-         15 ms response). Sensors: `Sensors::default()` (relative displacement with 0.1 mm noise; \
-         body accelerometer with 0.02 m/s^2 noise and 0.1 m/s^2 bias).\n"
+        "Car: paper Table 1. Damper: `Damper::mr_default()` (soft off-state MR map, equivalent \
+         range {c_min:.0}-{c_max:.0} Ns/m, 15 ms response). Schedule: `DampingSchedule::paper` \
+         with `DampingSettings::default().for_damper(damper.dissipative_range())` (the paper's \
+         problem with the coefficients bounded by the damper's hardest slope, {c_max:.0} Ns/m, \
+         instead of the paper's 4000). Law: the schedule's modified skyhook, eq. (6)-(7), mixed \
+         with the acceleration-driven damper above 2 Hz (`add_crossover_hz`, Savaresi and Spelta \
+         2007: where `zs''^2 > (2 pi 2 Hz)^2 zs'^2`, hard if `zs'' v_rel > 0`, else soft). \
+         Sensors: `Sensors::default()` (relative displacement with 0.1 mm noise; body \
+         accelerometer with 0.02 m/s^2 noise and 0.1 m/s^2 bias).\n"
     );
     println!(
         "Comfort gain = `1 - rms(zs'') / rms_passive(zs'')`, against the most comfortable passive \
@@ -145,10 +160,11 @@ fn main() {
     let mut schedules = Vec::new();
     let mut lags = Vec::new();
     let (mut ceiling_met, mut sa_better, mut below) = (0, 0, 0);
+    let (mut met_goal, mut kept_70, mut sa_tied) = (0, 0, 0);
+    let mut vs_sh_add: Vec<(f64, f64)> = Vec::new();
     let sa_table = DampingSchedule::paper(&DampingSettings {
         model: DampingModel::SemiActive,
-        damper_c_min: c_min,
-        ..DampingSettings::default()
+        ..for_damper.clone()
     })
     .and_then(|s| s.to_controller::<3, 4>())
     .expect("semi-active schedule");
@@ -192,8 +208,17 @@ fn main() {
         }
         println!();
         let g = |n: &str| chain.get(n).map_or(f64::NAN, |r| r.comfort_gain);
+        let load = |n: &str| chain.get(n).map_or(f64::NAN, |r| r.load_rms);
+        let accel = |n: &str| chain.get(n).map_or(f64::NAN, |r| r.accel_rms);
+        met_goal += usize::from(i < 3 && g("f_product") >= 0.2);
+        if i < 3 {
+            let da = accel("f_product") / accel("sh_add") - 1.0;
+            let dl = load("f_product") / load("sh_add") - 1.0;
+            vs_sh_add.push((da, dl));
+        }
+        kept_70 += usize::from(i < 3 && g("f_product") >= 0.7 * g("c_ideal_semi_active"));
         summary.push(format!(
-            "| {name} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:.0} % | {:+.1} % | {:.0} % | {:+.1} % |",
+            "| {name} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:.0} % | {:+.1} % | {:.0} % | {:+.1} % | {:+.1} % | {:+.1} % |",
             100.0 * g("c_ideal_semi_active"),
             100.0 * g("e_estimators"),
             100.0 * g("f_product"),
@@ -202,23 +227,31 @@ fn main() {
             100.0 * g("f_product_weighted"),
             100.0 * g("f_product_weighted") / g("c_ideal_semi_active"),
             100.0 * g("sh_add"),
+            100.0 * (accel("f_product") / accel("sh_add") - 1.0),
+            100.0 * (load("f_product") / load("sh_add") - 1.0),
         ));
         // the product's defaults against the alternatives (product rows only, no baselines)
         let hard = Damper::mr_hard_off_state();
         let clipped = LossChainOptions { clip_law: ClipLaw::Clipped, ..bare };
         let w1 = LossChainOptions { band_weights: Some([1.0; 4]), ..bare };
         let hard_floor = LossChainOptions { c_min: 800.0, ..bare };
+        let no_add = LossChainOptions { add_crossover_hz: 0.0, ..bare };
         let sens = Sensors::default();
-        let run = |d: &Damper, o: &LossChainOptions| {
-            loss_chain(&car, &profile, &table, d, &sens, o)
-                .expect("chain")
-                .get("f_product")
-                .map_or(f64::NAN, |r| r.comfort_gain)
-        };
+        let run_on =
+            |t: &semiactive_controller::PaperSchedule, d: &Damper, o: &LossChainOptions| {
+                loss_chain(&car, &profile, t, d, &sens, o)
+                    .expect("chain")
+                    .get("f_product")
+                    .map_or(f64::NAN, |r| r.comfort_gain)
+            };
+        let run = |d: &Damper, o: &LossChainOptions| run_on(&table, d, o);
         let gc = |n: &str| chain_c.get(n).map_or(f64::NAN, |r| r.comfort_gain);
         defaults.push(format!(
-            "| {name} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % |",
+            "| {name} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % |",
             100.0 * g("f_product"),
+            100.0 * run_on(&paper_bound, &damper, &bare),
+            100.0 * run(&damper, &no_add),
+            100.0 * run_on(&paper_bound, &damper, &no_add),
             100.0 * gc("f_product"),
             100.0 * run(&damper, &clipped),
             100.0 * run(&damper, &w1),
@@ -235,7 +268,8 @@ fn main() {
                 .collect::<Vec<_>>()
                 .join(" ")
         };
-        sa_better += usize::from(gs("f_product") > g("f_product"));
+        sa_better += usize::from(gs("f_product") > g("f_product") + 0.005);
+        sa_tied += usize::from((gs("f_product") - g("f_product")).abs() <= 0.005);
         schedules.push(format!(
             "| {name} | {} | {:+.1} % | {:+.1} % | {:+.1} % | {} | {:+.1} % | {:+.1} % | {:+.1} % |",
             cells_of(&chain),
@@ -249,9 +283,10 @@ fn main() {
         ));
         // the damper's response time
         let mut lag_row = format!("| {name} |");
-        for tau in [0.0, 0.005, 0.015] {
+        let unsmoothed = LossChainOptions { command_smoothing_s: Some(0.0), ..bare };
+        for (tau, o) in [(0.0, &bare), (0.005, &bare), (0.015, &bare), (0.0, &unsmoothed)] {
             let d = damper.with_response_time(tau).expect("response time");
-            let c = loss_chain(&car, &profile, &table, &d, &sens, &bare).expect("chain");
+            let c = loss_chain(&car, &profile, &table, &d, &sens, o).expect("chain");
             let gl = |n: &str| c.get(n).map_or(f64::NAN, |r| r.comfort_gain);
             lag_row += &format!(
                 " {:+.1} / {:+.1} / {:+.1} % |",
@@ -311,38 +346,72 @@ fn main() {
         ));
     }
     println!("## Summary: comfort gain at equal road holding\n");
-    println!("Goal: the product >= 20 % on each paper road, keeping >= 70 % of rung (c).\n");
     println!(
-        "| drive | (c) ideal | (e) estimators | (f) product | detection cost (e)-(f) | (f) / (c) | (f') weighted detector | (f') / (c) | SH-ADD |"
+        "Goal: the product >= 20 % on each paper road, keeping >= 70 % of rung (c); moonshot: \
+         within 5 % of SH-ADD's comfort with better road holding (the last two columns: the \
+         product's RMS sprung acceleration and RMS dynamic load relative to SH-ADD's, negative \
+         is better).\n"
     );
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!(
+        "| drive | (c) ideal | (e) estimators | (f) product | detection cost (e)-(f) | (f) / (c) | (f') weighted detector | (f') / (c) | SH-ADD | (f) rms zs'' vs SH-ADD | (f) rms load vs SH-ADD |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for s in summary {
         println!("{s}");
     }
+    println!(
+        "\nThe product reaches the 20 % goal on {met_goal} of 3 paper roads and keeps 70 % of rung \
+         (c) on {kept_70} of 3. Rung (c) is the schedule's linear law clipped at the true \
+         velocities with an instantaneous damper; the product runs the mixed skyhook-ADD law, \
+         which needs neither, so (d)-(f) can exceed their share of (c) or fall short of it for \
+         reasons other than the losses of the chain."
+    );
+    let worst_accel = vs_sh_add.iter().map(|v| v.0).fold(f64::NEG_INFINITY, f64::max);
+    let (lo_load, hi_load) = vs_sh_add
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v.1), b.max(v.1)));
+    println!(
+        "\nAgainst SH-ADD in the same loop, on the paper roads: RMS sprung acceleration at most \
+         {:+.1} % of SH-ADD's (the moonshot asks within 5 %: {}), RMS dynamic load {:+.1} to \
+         {:+.1} % of SH-ADD's (the moonshot asks better road holding: {}). With the top-band cell's \
+         `c2` at the damper's hardest slope, the mixed law's skyhook region is close to SH-ADD's \
+         on-off skyhook (hard whenever `zs' v_rel > 0`), hence the near-equal comfort; what \
+         costs the road holding was not isolated.",
+        100.0 * worst_accel,
+        if worst_accel <= 0.05 { "met" } else { "not met" },
+        100.0 * lo_load,
+        100.0 * hi_load,
+        if hi_load < 0.0 { "met" } else { "not met" },
+    );
     println!("\n## The product's defaults against the alternatives\n");
     println!(
         "Comfort gain of the product (f) at equal road holding, default sensors. Default: \
-         `Damper::mr_default()` (250 Ns/m + 15 N off-state), `ClipLaw::Eq6` with `c_min` 0 \
+         `Damper::mr_default()` (250 Ns/m + 15 N off-state), the schedule bounded by the \
+         damper's hardest slope, the ADD region above 2 Hz, `ClipLaw::Eq6` with `c_min` 0 \
          (the damper's own off-state), band weights [1, 1, 1, 3], the inertial body-velocity \
-         filter (the complementary filter: `AccelEstimator::Complementary`, 0.1 Hz, damping \
-         0.5). The hard damper is \
-         `Damper::mr_hard_off_state()` (800 Ns/m + 60 N off-state, the earlier default) with \
-         eq. (6)'s `c_min` 800 Ns/m.\n"
+         filter. The alternatives: the paper's bound `c_max` 4000 Ns/m; no ADD region \
+         (`add_crossover_hz` 0: the scheduled law alone); both (the product before the mixed \
+         law); the complementary filter (`AccelEstimator::Complementary`, 0.1 Hz, damping 0.5); \
+         the projection law `ClipLaw::Clipped`; band weights all 1 (unweighted); the hard \
+         damper \
+         `Damper::mr_hard_off_state()` (800 Ns/m + 60 N off-state) with eq. (6)'s `c_min` \
+         800 Ns/m (these last four on the default schedule).\n"
     );
     println!(
-        "| drive | default | complementary filter | clipped law | band weights 1 | hard damper | hard damper, band weights 1 |"
+        "| drive | default | c_max 4000 | no ADD | c_max 4000, no ADD (previous product) | complementary filter | clipped law | band weights 1 | hard damper | hard damper, band weights 1 |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     for d in defaults {
         println!("{d}");
     }
-    println!("\n## The ceiling of the modified skyhook law in the car\n");
+    println!("\n## The ceiling of the product's law in the car\n");
     println!(
-        "One fixed cell `(c1, c2)` in the loop of rung (e) (the damper's map and 15 ms lag, the \
-         default sensors and estimators, no detection), over the grid c1 in {{{}}}, c2 in \
-         {{{}}} Ns/m: the best cell a perfect detector could hold on each road, the best \
-         within the design's bound c2 <= 4000 Ns/m, and the best cell again with an \
-         instantaneous damper (response time 0).\n",
+        "One fixed cell `(c1, c2)` of the product's law (the modified skyhook with the ADD region \
+         above 2 Hz) in the loop of rung (e) (the damper's map and 15 ms lag, the default sensors \
+         and estimators, no detection), over the grid c1 in {{{}}}, c2 in {{{}}} Ns/m: the best \
+         cell a perfect detector could hold on each road, the best within the paper's bound \
+         c2 <= 4000 Ns/m, and the best cell again with an instantaneous damper (response time \
+         0).\n",
         SWEEP_C1.map(|c| format!("{c:.0}")).join(", "),
         SWEEP_C2.map(|c| format!("{c:.0}")).join(", ")
     );
@@ -355,12 +424,8 @@ fn main() {
     }
     println!(
         "\nThe best fixed cell reaches the 20 % goal on {ceiling_met} of 3 roads, and the product \
-         (switching between the schedule's cells) stays below the best fixed cell on {below} of 3: \
-         beyond that ceiling the goal needs a faster damper (the column of the instantaneous \
-         damper, and the section on the response time) or another law (SH-ADD gains 21-24 % in \
-         the same loop) more than a better schedule. The body-velocity estimate is no longer \
-         the limit: with the inertial filter its error is 2-6 % (the last section), and rungs \
-         (d) and (e) differ by 0.3-2 points."
+         (switching between the schedule's cells) stays below the best fixed cell on {below} of \
+         3."
     );
     println!("\n## The linear and the semi-active schedule in the loop\n");
     println!(
@@ -377,19 +442,25 @@ fn main() {
         println!("{s}");
     }
     println!(
-        "\nThe semi-active schedule gives the better product (f) on {sa_better} of 4 drives. Its \
-         cells minimise the clipped law's variance in their band only; on these broadband roads \
-         the cell the oracle picks (the top band's) then trades the body mode's comfort away \
-         (e.g. a soft skyhook `(0, ~1000)`), which the full-band comfort at equal road holding \
+        "\nThe semi-active schedule gives a better product (f) by more than half a point on \
+         {sa_better} of 4 drives and one within half a point (less than the runs' statistical \
+         error) on {sa_tied}. Its cells minimise the clipped law's variance in their band only \
+         and do not know the ADD region; on these broadband roads the cell the oracle of rungs \
+         (c)-(e) picks (the top band's) can then trade the body mode's comfort away (a soft \
+         skyhook `(0, ~1000)` on concrete), which the full-band comfort at equal road holding \
          penalises. `docs/semi-active-design.md` has the per-band comparison, where it wins."
     );
     println!("\n## The damper's response time\n");
     println!(
         "Comfort gain at equal road holding of rungs (d) / (e) / (f), the default damper with its \
-         response time set to 0, 5 and 15 ms (the default).\n"
+         response time set to 0, 5 and 15 ms (the default). A damper faster than 5 ms gets the \
+         controller's command low-pass making up the difference (`command_smoothing_for`: the ADD \
+         law switches on the sign of `zs'' v_rel`, which the force itself flips, and with an \
+         instantaneous damper the command would chatter at the sample rate); the last column \
+         is the instantaneous damper without it.\n"
     );
-    println!("| drive | 0 ms | 5 ms | 15 ms |");
-    println!("|---|---|---|---|");
+    println!("| drive | 0 ms | 5 ms | 15 ms | 0 ms, no command low-pass |");
+    println!("|---|---|---|---|---|");
     for l in lags {
         println!("{l}");
     }

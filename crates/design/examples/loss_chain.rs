@@ -14,7 +14,11 @@ fn main() {
     let secs: f64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(60.0);
     let has = |w: &str| args.iter().any(|a| a == w);
     let car = QuarterCar::default();
-    let schedule = DampingSchedule::paper(&DampingSettings::default()).unwrap();
+    let mut settings = DampingSettings::default();
+    if let Some(v) = args.iter().find_map(|a| a.strip_prefix("cmax=")) {
+        settings.c_max = v.parse().unwrap();
+    }
+    let schedule = DampingSchedule::paper(&settings).unwrap();
     let table = schedule.to_controller::<3, 4>().unwrap();
     let sensors = if has("paper") { Sensors::paper() } else { Sensors::default() };
     let mut damper = Damper::mr_default();
@@ -39,6 +43,12 @@ fn main() {
         }
         if let Some(v) = a.strip_prefix("cmin=") {
             opts.c_min = v.parse().unwrap();
+        }
+        if let Some(v) = a.strip_prefix("seed=") {
+            opts.seed = v.parse().unwrap();
+        }
+        if let Some(v) = a.strip_prefix("add=") {
+            opts.add_crossover_hz = v.parse().unwrap();
         }
         if let Some(v) = a.strip_prefix("z=") {
             opts.accel_damping = Some(v.parse().unwrap());

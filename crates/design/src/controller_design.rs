@@ -126,7 +126,14 @@ pub struct DesignOptions {
     pub damper: DefaultDamperMap,
     /// Eq. (6)'s `c_min` `Ns/m`.
     pub c_min: f64,
+    /// Crossover of the mixed skyhook-ADD law `Hz` (`Settings::add_crossover_hz`; 0: the
+    /// scheduled law alone). Default 2 Hz, Savaresi and Spelta's crossover, measured in the loss
+    /// chain (`docs/closed-loop.md`).
+    pub add_crossover_hz: f64,
 }
+
+/// The offline design's crossover of the mixed skyhook-ADD law `Hz`.
+pub const DEFAULT_ADD_CROSSOVER_HZ: f64 = 2.0;
 
 impl Default for DesignOptions {
     fn default() -> Self {
@@ -146,6 +153,7 @@ impl Default for DesignOptions {
             rms_prediction: RmsPrediction::SemiActive { duration_s: 120.0, seed: 2024 },
             damper: DefaultDamperMap::mr_default(),
             c_min: 0.0,
+            add_crossover_hz: DEFAULT_ADD_CROSSOVER_HZ,
         }
     }
 }
@@ -412,6 +420,8 @@ pub fn design_settings<const R: usize, const B: usize>(
     settings.sample_rate_hz = options.sample_rate_hz as f32;
     settings.damper = options.damper;
     settings.c_min = options.c_min as f32;
+    settings.add_crossover_hz = options.add_crossover_hz as f32;
+    settings.add_damping = options.damper.equivalent_damping(options.damper.max_current());
     settings.limits = semiactive_controller::SensorLimits::for_vehicle(
         car.rattle_space() as f32,
         options.sample_rate_hz as f32,

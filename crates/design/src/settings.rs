@@ -172,6 +172,20 @@ impl Default for DampingSettings {
 }
 
 impl DampingSettings {
+    /// These settings for a damper of equivalent viscous range `(c_min, c_max)` `Ns/m` (for the
+    /// closed loop's `Damper::dissipative_range`): the coefficients' upper bound
+    /// [`DampingSettings::c_max`] and the semi-active model's range `damper_c_min`,
+    /// `damper_c_max` become the damper's. The paper bounds the coefficients at 4000 Ns/m, where
+    /// its Table 4 stops; a damper harder than that can hold a harder skyhook. In the closed loop
+    /// with the default MR damper (7538 Ns/m) and the mixed skyhook-ADD law, the schedule
+    /// designed to its bound gains 20.4 / 22.1 / 24.1 % comfort at equal road holding on asphalt
+    /// / concrete / rough, against 18.7 / 18.9 / 18.7 % at 4000 (`docs/closed-loop.md`, "The
+    /// product's defaults").
+    #[must_use]
+    pub fn for_damper(self, (c_min, c_max): (f64, f64)) -> Self {
+        Self { c_max, damper_c_min: c_min, damper_c_max: c_max, ..self }
+    }
+
     /// The damper's dissipative range `[damper_c_min, damper_c_max]`.
     ///
     /// # Errors

@@ -48,3 +48,36 @@ fn bad_options_and_sensors_are_refused_by_name() {
     let e = loss_chain(&car, &profile, &schedule, &damper, &Sensors::default(), &opts);
     assert!(e.unwrap_err().to_string().contains("passive_range"));
 }
+
+/// The product's default law and schedule against the paper's: on each paper road, the mixed
+/// skyhook-ADD law with the schedule bounded by the damper's hardest slope gains clearly more
+/// comfort at equal road holding than the scheduled law alone on the paper's 4000 Ns/m bound (the
+/// 200 s runs of `docs/closed-loop.md`: 20-24 % against 13-15 %; the 60 s runs here have about
+/// 2 % relative error on each RMS value, so the margins are wide).
+#[test]
+fn the_mixed_law_on_the_dampers_schedule_beats_the_paper_law() {
+    use semiactive_design::{DampingSchedule, DampingSettings};
+    let car = QuarterCar::default();
+    let damper = Damper::mr_default();
+    let for_damper = DampingSettings::default().for_damper(damper.dissipative_range());
+    let ours = DampingSchedule::paper(&for_damper).unwrap().to_controller::<3, 4>().unwrap();
+    let paper = DampingSchedule::paper(&DampingSettings::default())
+        .unwrap()
+        .to_controller::<3, 4>()
+        .unwrap();
+    let opts =
+        LossChainOptions { rms_table_duration_s: 20.0, baselines: false, ..Default::default() };
+    let scheduled_only = LossChainOptions { add_crossover_hz: 0.0, ..opts };
+    for (road, speed) in [(Road::asphalt(), 20.0), (Road::concrete(), 20.0), (Road::rough(), 15.0)]
+    {
+        let profile = RoadProfile::constant(road, speed, 60.0).unwrap();
+        let sensors = Sensors::default();
+        let gain = |s, o| {
+            let c = loss_chain(&car, &profile, s, &damper, &sensors, o).unwrap();
+            c.get("f_product").unwrap().comfort_gain
+        };
+        let (g_ours, g_paper) = (gain(&ours, &opts), gain(&paper, &scheduled_only));
+        assert!(g_ours > 0.17, "{road:?}: product gains {g_ours}");
+        assert!(g_ours > g_paper + 0.03, "{road:?}: {g_ours} vs the paper law's {g_paper}");
+    }
+}

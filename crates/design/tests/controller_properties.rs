@@ -9,8 +9,8 @@ use std::sync::OnceLock;
 
 use proptest::prelude::*;
 use semiactive_controller::{
-    Config, DefaultDamperMap, Measurement, Output, PAPER_BANDS, PAPER_ROADS, PaperSchedule, State,
-    semi_active_force,
+    Config, DefaultDamperMap, Flags, Measurement, Output, PAPER_BANDS, PAPER_ROADS, PaperSchedule,
+    State, add_force_on, semi_active_force,
 };
 use semiactive_design::controller_design::{DesignOptions, RmsPrediction, design_config};
 use semiactive_quartercar::QuarterCar;
@@ -95,6 +95,61 @@ proptest! {
     }
 
     #[test]
+    fn arbitrary_samples_with_an_accelerometer_give_bounded_finite_commands(
+        ms in proptest::collection::vec((any_measurement(), proptest::num::f32::ANY), 1..64),
+    ) {
+        // the design's configuration: the inertial filter and the ADD region at 2 Hz
+        let c = config();
+        prop_assert!(c.settings().add_crossover_hz > 0.0);
+        let mut s = State::new();
+        for (m, a) in &ms {
+            let out = c.step(&mut s, &Measurement { body_accel: Some(*a), ..*m });
+            check(&out, &c.settings().damper)?;
+        }
+    }
+
+    #[test]
+    fn driving_with_garbage_accelerations_stays_bounded(
+        base in proptest::collection::vec((-0.05f32..0.05, 0.0f32..40.0, -20.0f32..20.0), 200..600),
+        garbage in proptest::collection::vec((0usize..600, proptest::num::f32::ANY), 0..20),
+    ) {
+        let c = config();
+        let mut s = State::new();
+        let mut ms: Vec<Measurement> = base
+            .iter()
+            .enumerate()
+            .map(|(k, &(x, v, a))| Measurement { body_accel: Some(a), ..plausible(k as u32, x, v) })
+            .collect();
+        for (at, g) in garbage {
+            if let Some(slot) = ms.get_mut(at) {
+                slot.body_accel = Some(g);
+            }
+        }
+        for m in &ms {
+            let out = c.step(&mut s, m);
+            check(&out, &c.settings().damper)?;
+        }
+    }
+
+    #[test]
+    fn the_add_force_is_passive_and_within_the_map(
+        v_rel in proptest::num::f32::ANY,
+        accel in proptest::num::f32::ANY,
+        c_hard in 0.0f32..1.0e6,
+    ) {
+        let damper = DefaultDamperMap::mr_default();
+        let cmd = add_force_on(&damper.curve(v_rel), v_rel, accel, c_hard);
+        prop_assert!(cmd.force.is_finite());
+        if v_rel.is_finite() {
+            prop_assert!(cmd.force * v_rel >= 0.0, "{cmd:?} at v_rel {v_rel}");
+            let (lo, hi) = (damper.min_force(v_rel).abs(), damper.max_force(v_rel).abs());
+            prop_assert!(cmd.force.abs() >= lo && cmd.force.abs() <= hi, "{cmd:?}");
+        } else {
+            prop_assert_eq!(cmd.force, 0.0);
+        }
+    }
+
+    #[test]
     fn the_force_law_is_passive_and_within_the_map(
         c1 in proptest::num::f32::ANY,
         c2 in proptest::num::f32::ANY,
@@ -121,4 +176,58 @@ proptest! {
         prop_assert!(i.is_finite() && i >= d.min_current() && i <= d.max_current());
         prop_assert!(d.force(v, i).is_finite());
     }
+}
+
+/// The share of samples in the ADD region for a body oscillating at `f_hz` (with or without the
+/// accelerometer, ADD crossover `crossover` `Hz`), the count of ADD samples that give the ADD
+/// force, and the count of ADD samples.
+fn add_region_run(f_hz: f32, accel: bool, crossover: f32) -> (f64, usize, usize) {
+    let settings =
+        semiactive_controller::Settings { add_crossover_hz: crossover, ..*config().settings() };
+    let c: Config<PAPER_ROADS, PAPER_BANDS> = Config::new(&settings).unwrap();
+    let d: DefaultDamperMap = c.settings().damper;
+    let c_hard = c.settings().add_damping;
+    let mut s = State::new();
+    let (mut add, mut ok, mut n) = (0usize, 0usize, 0usize);
+    let w = 2.0 * std::f32::consts::PI * f_hz;
+    for k in 0..20_000u32 {
+        let t = k as f32 * 1e-3;
+        // the body moves 5 mm, the wheel stays: zs - zu = zs
+        let x = 0.005 * (w * t).sin();
+        let a = -w * w * x;
+        let m = Measurement { body_accel: accel.then_some(a), ..plausible(k, x, 20.0) };
+        let out = c.step(&mut s, &m);
+        if k < 10_000 {
+            continue; // the estimators settle
+        }
+        n += 1;
+        if out.flags.contains(Flags::ADD_REGION) {
+            add += 1;
+            let v = out.rel_velocity;
+            let top = d.max_force(v).abs();
+            let expect = if a * v > 0.0 { (c_hard * v).clamp(-top, top) } else { d.min_force(v) };
+            ok += usize::from((out.force - expect).abs() <= 1e-2 * expect.abs().max(10.0));
+        }
+    }
+    (add as f64 / n as f64, ok, add)
+}
+
+/// The ADD region in the controller. For a body oscillating at `w` (`zs = z0 sin wt`), the region
+/// `zs''^2 > alpha^2 zs'^2` is `|tan wt| > alpha / w`: a share `1 - 2 atan(alpha / w) / pi` of the
+/// time (0.80 at 6 Hz with the 2 Hz crossover, 0.16 at 0.5 Hz), where the ADD law is hard exactly
+/// when `zs'' v_rel > 0`; without an accelerometer, or with the crossover at 0, never the ADD law.
+#[test]
+fn the_add_region_follows_the_body_acceleration() {
+    let expected = |f: f64| 1.0 - 2.0 * (2.0 / f).atan() / std::f64::consts::PI;
+    let (share, ok, add) = add_region_run(6.0, true, 2.0);
+    assert!((share - expected(6.0)).abs() < 0.03, "ADD share at 6 Hz {share} vs {}", expected(6.0));
+    assert!(ok as f64 >= 0.99 * add as f64, "{ok} of {add} ADD samples give the ADD force");
+    let (share, ..) = add_region_run(0.5, true, 2.0);
+    assert!(
+        (share - expected(0.5)).abs() < 0.03,
+        "ADD share at 0.5 Hz {share} vs {}",
+        expected(0.5)
+    );
+    assert_eq!(add_region_run(6.0, false, 2.0).0, 0.0);
+    assert_eq!(add_region_run(6.0, true, 0.0).0, 0.0);
 }

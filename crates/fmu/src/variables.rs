@@ -214,7 +214,7 @@ fn flag(o: &Output, bits: u16) -> Value {
 }
 
 /// Every variable of the FMU; the value reference of `VARIABLES[i]` is `i`.
-pub static VARIABLES: [Variable; 32] = [
+pub static VARIABLES: [Variable; 35] = [
     input(
         "rel_displacement",
         "m",
@@ -271,7 +271,7 @@ pub static VARIABLES: [Variable; 32] = [
         "flags",
         Kind::Integer,
         None,
-        "Status bits: 1 non-finite input, 2 input out of range, 4 stale sample, 8 fail-safe, 16 passive branch, 32 clipped, 64 rate-limited, 128 infeasible cell, 256 low speed, 512 road changed, 1024 band changed",
+        "Status bits: 1 non-finite input, 2 input out of range, 4 stale sample, 8 fail-safe, 16 passive branch, 32 clipped, 64 rate-limited, 128 infeasible cell, 256 low speed, 512 road changed, 1024 band changed, 2048 ADD region",
         |o| Value::Integer(i32::from(o.flags.0)),
     ),
     output(
@@ -410,6 +410,24 @@ pub static VARIABLES: [Variable; 32] = [
             },
         ),
     },
+    real_param!(
+        "add_crossover_hz",
+        "Hz",
+        "Crossover of the mixed skyhook-ADD law: with the accelerometer, where zs''^2 > (2 pi f)^2 zs'^2 the damper is hard if zs'' v_rel > 0, else soft (0: the scheduled law alone)",
+        add_crossover_hz
+    ),
+    real_param!(
+        "add_damping",
+        "N.s/m",
+        "Hard viscous slope of the ADD region (the damper's equivalent hardest slope)",
+        add_damping
+    ),
+    real_param!(
+        "command_smoothing_s",
+        "s",
+        "Time constant of the low-pass on the current command (0: none; for a damper faster than 5 ms, 5 ms minus its response time keeps the ADD law from chattering)",
+        command_smoothing_s
+    ),
 ];
 
 /// The units of [`VARIABLES`] with their SI base-unit exponents `(kg, m, s, A)`.

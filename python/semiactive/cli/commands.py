@@ -52,7 +52,12 @@ def _band_edge(text: str, name: str) -> float:
         raise ValueError(f"--band {name} must be a number [Hz] or inf, got {text!r}") from None
 
 
-def _schedule(s: Settings, quiet: bool, roads: Optional[List[Tuple[str, Any]]] = None) -> Any:
+def _schedule(
+    s: Settings,
+    quiet: bool,
+    roads: Optional[List[Tuple[str, Any]]] = None,
+    damper: Optional[Any] = None,
+) -> Any:
     from semiactive.damping import schedule as optimise
 
     return optimise(
@@ -61,7 +66,20 @@ def _schedule(s: Settings, quiet: bool, roads: Optional[List[Tuple[str, Any]]] =
         bands=list(s.bands),
         settings=s.damping,
         progress=not quiet,
+        damper=damper,
     )
+
+
+def _sets_c_max(args: argparse.Namespace) -> bool:
+    """Whether ``--c-max`` or the ``--config`` file's [settings] set ``c_max``."""
+    if getattr(args, "c_max", None) is not None:
+        return True
+    if getattr(args, "config", None) is None:
+        return False
+    from semiactive.settings import _read
+
+    table = _read(Path(args.config)).get("settings", {})
+    return isinstance(table, dict) and "c_max" in table
 
 
 def _band_label(band: Tuple[float, Optional[float]]) -> str:
@@ -498,7 +516,11 @@ def losses(args: argparse.Namespace) -> int:
         damper = Damper.mr_default()
         if args.response_time != 0.015:
             raise ValueError("--response-time needs --damper-csv (the default damper's is 15 ms)")
-    sched = _schedule(s, args.quiet)
+    # the schedule for the damper (coefficients bounded by its hardest slope) unless c_max is set
+    lo, hi = damper.dissipative_range
+    own_bound = _sets_c_max(args)
+    bound_source = "c_max of the settings" if own_bound else "the damper's hardest slope"
+    sched = _schedule(s, args.quiet, damper=None if own_bound else damper)
     speeds = {"asphalt": 20.0, "concrete": 20.0, "rough": 15.0}
     names = [n for n, _ in s.roads]
     drives: Dict[str, List[Tuple[Any, float, float]]] = {}
@@ -511,12 +533,14 @@ def losses(args: argparse.Namespace) -> int:
             segments, schedule=sched, car=s.car, damper=damper, sensors=args.sensors,
             seed=args.seed, baselines=not args.no_baselines,
         )
-    lo, hi = damper.dissipative_range
     lines = [
         f"# Loss chain\n\n{s.car!r}; damper range {lo:.0f}-{hi:.0f} Ns/m, response "
         f"{1000 * damper.response_time_s:g} ms; sensors {args.sensors}; {args.seconds:g} s per "
         f"road, seed {args.seed}. Comfort gain against the most comfortable passive damper whose "
-        "RMS dynamic load is at most the run's (* : none holds the road as well).",
+        "RMS dynamic load is at most the run's (* : none holds the road as well). Schedule: "
+        f"c1, c2 <= {s.damping.c_max if own_bound else hi:.0f} Ns/m "
+        f"({bound_source}), largest c2 "
+        f"{float(np.max(sched.c2)):.0f} Ns/m.",
         "",
     ]
     for label, res in results.items():

@@ -133,7 +133,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(handler=commands.fmu)
     # --- losses: the closed loop's loss chain ---
     p = sub.add_parser(
-        "losses", help="the loss chain: what each stage of the closed loop keeps of the design's gain"
+        "losses", help="the loss chain: what each stage of the closed loop keeps of the design's gain",
+        description="The loss chain of the scheduled controller on the paper's roads and a mixed drive. "
+        "The schedule is designed for the damper: c1, c2 bounded by its hardest equivalent slope "
+        "unless --c-max (or the --config file) sets the bound.",
     )
     p.add_argument("--out", required=True, metavar="DIR", help="directory for the table, CSV and PNG")
     p.add_argument(

@@ -265,24 +265,16 @@ impl Damper {
     }
 
     /// The dissipative range as equivalent viscous coefficients `(c_min, c_max)` `Ns/m`: for a
-    /// viscous damper its bounds; for a map, the least-squares slopes
-    /// `c = sum F(v_k) v_k / sum v_k^2` of the least- and largest-current curves over 50 evenly
-    /// spaced velocities in `(0, 0.5]` m/s (the range of road-induced relative velocities).
+    /// viscous damper its bounds; for a map, the least-squares slopes of the least- and
+    /// largest-current curves (`DamperMap::equivalent_damping`: over `(0, 0.5]` m/s, the range of
+    /// road-induced relative velocities).
     pub fn dissipative_range(&self) -> (f64, f64) {
         match &self.kind {
             DamperKind::Viscous { c_min, c_max } => (*c_min, *c_max),
-            DamperKind::Map(m) => {
-                let fit = |i: f32| {
-                    let (mut fv, mut vv) = (0.0, 0.0);
-                    for k in 1..=50 {
-                        let v = 0.01 * f64::from(k);
-                        fv += f64::from(m.force(v as f32, i)) * v;
-                        vv += v * v;
-                    }
-                    fv / vv
-                };
-                (fit(m.min_current()), fit(m.max_current()))
-            }
+            DamperKind::Map(m) => (
+                f64::from(m.equivalent_damping(m.min_current())),
+                f64::from(m.equivalent_damping(m.max_current())),
+            ),
         }
     }
 

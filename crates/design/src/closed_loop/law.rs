@@ -74,6 +74,8 @@ pub struct PolicyLaw {
     warm_up: f64,
     stats: EstimateStats,
     report: LawReport,
+    smoothing_gain: f64,
+    smoothed: Option<f64>,
 }
 
 impl PolicyLaw {
@@ -102,7 +104,19 @@ impl PolicyLaw {
             warm_up,
             stats: EstimateStats::default(),
             report: LawReport::default(),
+            smoothing_gain: 1.0,
+            smoothed: None,
         }
+    }
+
+    /// The same law with the controller's command low-pass of time constant `tau_s` `s` at the
+    /// sample rate `sample_rate_hz` (`Settings::command_smoothing_s`; 0: none):
+    /// `cmd += (1 - exp(-1 / (fs tau))) (target - cmd)` at each sample.
+    #[must_use]
+    pub fn with_command_smoothing(mut self, tau_s: f64, sample_rate_hz: f64) -> Self {
+        self.smoothing_gain =
+            if tau_s > 0.0 { 1.0 - (-1.0 / (sample_rate_hz * tau_s)).exp() } else { 1.0 };
+        self
     }
 
     /// The body-velocity estimate's relative RMS error (estimated execution only).
@@ -143,7 +157,12 @@ impl PolicyLaw {
         };
         let u = self.policy.demand(&sig, s.segment, self.c_range);
         let (lo, hi) = damper.force_limits(v);
-        let cmd = damper.command_for(u.clamp(lo, hi), v);
+        let target = damper.command_for(u.clamp(lo, hi), v);
+        let cmd = match self.smoothed {
+            Some(c) => c + self.smoothing_gain * (target - c),
+            None => target,
+        };
+        self.smoothed = Some(cmd);
         self.plant.set_target(cmd);
         if let Some((est, _)) = &mut self.estimator {
             est.predict(s.speed, damper.force(v, cmd));

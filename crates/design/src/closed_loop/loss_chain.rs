@@ -7,7 +7,7 @@
 //! | (a) `a_active_lqr` | H2-optimal full-state LQR ([`super::lqr`]), tuned to (f)'s RMS dynamic load | active force | true |
 //! | (b) `b_linear` | the scheduled linear law `c1 v_rel + c2 zs'`, cell per segment from [`oracle_cells`] | active force | true |
 //! | (c) `c_ideal_semi_active` | (b) clipped to the damper's equivalent range `[c_min, c_max]` | ideal, instantaneous | true |
-//! | (d) `d_damper` | (b) at the controller rate, clipped to the damper's map, through its inverse and lag | the user's | true |
+//! | (d) `d_damper` | the product's law ((b)'s cells, the ADD region above `add_crossover_hz` if set) at the controller rate, clipped to the damper's map, through its inverse and lag | the user's | true |
 //! | (e) `e_estimators` | (d) with the signals from the configured sensors through the product's estimators | the user's | estimated |
 //! | (f) `f_product` | the controller: road-class and band detection, dwell, rate limits | the user's | estimated |
 //!
@@ -55,8 +55,14 @@ pub struct LossChainOptions {
     pub passive_range: (f64, f64),
     /// The product's semi-active law (default: the controller's, [`ClipLaw::Eq6`]).
     pub clip_law: ClipLaw,
-    /// Eq. (6)'s least damping `c_min` `Ns/m` in the product (default: the design's, 800).
+    /// Eq. (6)'s least damping `c_min` `Ns/m` in the product (default: the design's, 0).
     pub c_min: f64,
+    /// Crossover of the product's mixed skyhook-ADD law `Hz`, also run by rungs (d) and (e)
+    /// (default: the design's, 2; 0: the scheduled law alone).
+    pub add_crossover_hz: f64,
+    /// Time constant of the controller's command low-pass `s`, in the product and in every run
+    /// through the damper; `None` (the default): [`command_smoothing_for`] the damper.
+    pub command_smoothing_s: Option<f64>,
     /// Simulated time per point of the controller's road-class table `s` (default 60).
     pub rms_table_duration_s: f64,
     /// SH-ADD's crossover `Hz` (default 2.0).
@@ -92,6 +98,8 @@ impl Default for LossChainOptions {
             passive_range: (200.0, 6000.0),
             clip_law: ClipLaw::Eq6,
             c_min: DesignOptions::default().c_min,
+            add_crossover_hz: DesignOptions::default().add_crossover_hz,
+            command_smoothing_s: None,
             rms_table_duration_s: 60.0,
             sh_add_crossover_hz: 2.0,
             hybrid_alpha: 0.5,
@@ -233,10 +241,16 @@ pub fn product_config<const R: usize, const B: usize>(
         rms_prediction: RmsPrediction::SemiActive { duration_s: rms_table_duration_s, seed: 2024 },
         damper: damper.controller_map(),
         c_min: o.c_min,
+        add_crossover_hz: o.add_crossover_hz,
         ..DesignOptions::default()
     };
     let mut settings = design_settings(car, schedule, &options)?;
     settings.clip_law = o.clip_law;
+    let smoothing = o.command_smoothing_s.unwrap_or_else(|| command_smoothing_for(damper));
+    if !(smoothing.is_finite() && (0.0..=1.0).contains(&smoothing)) {
+        return Err(DesignError::Option { field: "command_smoothing_s" });
+    }
+    settings.command_smoothing_s = smoothing as f32;
     if let Some(f) = o.accel_crossover_hz {
         settings.accel_crossover_hz = f;
     }
@@ -255,6 +269,21 @@ pub fn product_config<const R: usize, const B: usize>(
         }
     }
     Ok(Config::new(&settings)?)
+}
+
+/// The least effective response time the product gives the damper `s`: a faster damper gets a
+/// command low-pass making up the difference ([`command_smoothing_for`]).
+pub const MIN_EFFECTIVE_RESPONSE_S: f64 = 0.005;
+
+/// The time constant of the controller's command low-pass for `damper` `s`
+/// (`Settings::command_smoothing_s`): `max(0, MIN_EFFECTIVE_RESPONSE_S - response time)`. The
+/// mixed skyhook-ADD law switches on the sign of `zs'' v_rel`, and the body acceleration jumps
+/// with the force: with an instantaneous damper and no low-pass the command chatters at the
+/// sample rate and the product's comfort gain falls to -8.7 / -3.4 / +5.6 % on asphalt /
+/// concrete / rough, against +25.7 / +28.3 / +29.9 % with the low-pass (and +25.5 / +27.6 /
+/// +29.1 % for a 5 ms damper; `docs/closed-loop.md`, "The damper's response time").
+pub fn command_smoothing_for(damper: &Damper) -> f64 {
+    (MIN_EFFECTIVE_RESPONSE_S - damper.response_time_s()).max(0.0)
 }
 
 /// The product's estimators for `config`, as rung (e) runs them.
@@ -317,7 +346,11 @@ pub fn loss_chain_with_interrupt<const R: usize, const B: usize>(
     let run_policy = |name: &'static str, policy: Policy, execution: Execution| {
         let est =
             if execution == (Execution::Damper { estimated: true }) { estimator() } else { None };
-        let mut law = PolicyLaw::new(*car, policy, execution, *damper, hold, est, o.warm_up);
+        let mut law = PolicyLaw::new(*car, policy, execution, *damper, hold, est, o.warm_up)
+            .with_command_smoothing(
+                f64::from(config.settings().command_smoothing_s),
+                o.sample_rate_hz,
+            );
         let run = simulate_with_interrupt(car, profile, &mut law, &sim, interrupt)?;
         Ok::<RunResult, DesignError>(result(name, &run, &curve, law.body_velocity_error()))
     };
@@ -327,15 +360,18 @@ pub fn loss_chain_with_interrupt<const R: usize, const B: usize>(
     let f = result("f_product", &run_f, &curve, product.body_velocity_error());
     let product_shares = product.shares();
 
+    // (d) and (e) run the product's law: (b)'s cells, with the ADD region if the product has it
+    let add_alpha_rad_s = 2.0 * std::f64::consts::PI * o.add_crossover_hz;
+    let product_law = Policy::LinearAdd { cells: cells.clone(), alpha_rad_s: add_alpha_rad_s };
     let linear = Policy::Linear { cells };
     let (gains, lqr_rho, _) =
         lqr_for_load(car, &drive, f.load_rms).ok_or(DesignError::Option { field: "lqr" })?;
     let mut rungs = vec![
         run_policy("a_active_lqr", Policy::Lqr { gains: gains.clone() }, Execution::Active)?,
         run_policy("b_linear", linear.clone(), Execution::Active)?,
-        run_policy("c_ideal_semi_active", linear.clone(), Execution::IdealSemiActive)?,
-        run_policy("d_damper", linear.clone(), Execution::Damper { estimated: false })?,
-        run_policy("e_estimators", linear, Execution::Damper { estimated: true })?,
+        run_policy("c_ideal_semi_active", linear, Execution::IdealSemiActive)?,
+        run_policy("d_damper", product_law.clone(), Execution::Damper { estimated: false })?,
+        run_policy("e_estimators", product_law, Execution::Damper { estimated: true })?,
     ];
     rungs.push(f);
 

@@ -23,8 +23,8 @@ pub use damper::{
 pub use estimator::{Estimate, Estimator};
 pub use law::{EstimateStats, Execution, LawReport, PolicyLaw};
 pub use loss_chain::{
-    LossChain, LossChainOptions, RunResult, drive_weights, loss_chain, loss_chain_with_interrupt,
-    product_config, product_estimator,
+    LossChain, LossChainOptions, MIN_EFFECTIVE_RESPONSE_S, RunResult, command_smoothing_for,
+    drive_weights, loss_chain, loss_chain_with_interrupt, product_config, product_estimator,
 };
 pub use oracle::{OracleCell, oracle_cells};
 pub use passive::{PASSIVE_POINTS, PassiveCurve, PassiveMatch};

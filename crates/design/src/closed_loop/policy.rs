@@ -5,6 +5,9 @@
 //! the body and `+u` on the wheel. A demand is dissipative when `u v_rel > 0`.
 //!
 //! - [`Policy::Linear`]: the modified skyhook `u = c1 v_rel + c2 zs'` (per road segment);
+//! - [`Policy::LinearAdd`]: the product's mixed law, the modified skyhook where
+//!   `zs''^2 <= alpha^2 zs'^2` and the ADD on-off law (`c_max` if `zs'' v_rel > 0`, else `c_min`)
+//!   elsewhere (the linear law alone for `alpha = 0`);
 //! - [`Policy::Passive`]: `u = c v_rel`;
 //! - [`Policy::SkyhookOnOff`] (Karnopp, Crosby and Harwood, "Vibration control using semi-active
 //!   force generators", J. Eng. Industry 96 (1974) 619-626): `c_max` if `zs' v_rel > 0`, else
@@ -39,6 +42,13 @@ pub enum Policy {
     Linear {
         /// `(c1, c2)` per segment of the drive.
         cells: Vec<(f64, f64)>,
+    },
+    /// The modified skyhook with the ADD region above the crossover `alpha` `rad/s`.
+    LinearAdd {
+        /// `(c1, c2)` per segment of the drive.
+        cells: Vec<(f64, f64)>,
+        /// Crossover `rad/s` (0: no ADD region).
+        alpha_rad_s: f64,
     },
     /// `u = c v_rel` `Ns/m`.
     Passive {
@@ -78,6 +88,16 @@ impl Policy {
             Self::Linear { cells } => {
                 let (c1, c2) = cells.get(segment).or(cells.last()).copied().unwrap_or((0.0, 0.0));
                 c1 * v + c2 * zs_dot
+            }
+            Self::LinearAdd { cells, alpha_rad_s } => {
+                let a = s.body_accel;
+                if *alpha_rad_s > 0.0 && a * a > alpha_rad_s * alpha_rad_s * zs_dot * zs_dot {
+                    on_off(a * v > 0.0)
+                } else {
+                    let (c1, c2) =
+                        cells.get(segment).or(cells.last()).copied().unwrap_or((0.0, 0.0));
+                    c1 * v + c2 * zs_dot
+                }
             }
             Self::Passive { c } => c * v,
             Self::SkyhookOnOff => on_off(zs_dot * v > 0.0),
