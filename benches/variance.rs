@@ -9,6 +9,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use semiactive::quartercar::comfort::{
     Weighting, weighted_accel_variance, weighted_accel_variance_gradient,
 };
+use semiactive::quartercar::half_car::{HalfCar, half_car_variance_gradients, half_car_variances};
 use semiactive::quartercar::state_space::lyapunov_variances;
 use semiactive::quartercar::{
     Band, Damping, Output, QuarterCar, RandomResponse, Road, variance_gradient,
@@ -119,6 +120,15 @@ fn benches(c: &mut Criterion) {
             weighted_accel_variance(&car, &road, black_box(speed), black_box(damping), wk, band)
                 .unwrap()
         })
+    });
+    let half = HalfCar::paper_axles();
+    let (front, rear) =
+        (Damping::new(700.0, 3000.0).unwrap(), Damping::new(1200.0, 1000.0).unwrap());
+    g.bench_function("half car, 11 full-band variances (delayed rear road)", |b| {
+        b.iter(|| half_car_variances(&half, front, rear, &road, black_box(speed)).unwrap())
+    });
+    g.bench_function("half car, 11 full-band variances with gradients", |b| {
+        b.iter(|| half_car_variance_gradients(&half, front, rear, &road, black_box(speed)).unwrap())
     });
     g.finish();
 }

@@ -19,6 +19,7 @@ __all__ = [
     "DampingSettings",
     "FrequencyError",
     "GRAVITY",
+    "HalfCar",
     "IndexOutOfRangeError",
     "NumericalRangeError",
     "OUTPUTS",
@@ -37,6 +38,8 @@ __all__ = [
     "check_band",
     "comfort_class",
     "frequency_response",
+    "half_car_variances",
+    "half_car_variances_grad",
     "loss_chain_run",
     "optimize_band",
     "optimize_schedule",
@@ -211,6 +214,44 @@ def variance_grad(
 def frequency_response(
     car: QuarterCar, c1: float, c2: float, output: str, freqs_hz: ArrayLike
 ) -> NDArray[np.complex128]: ...
+@final
+class HalfCar:
+    def __new__(
+        cls,
+        ms: Optional[float] = None,
+        iy: Optional[float] = None,
+        a: Optional[float] = None,
+        b: Optional[float] = None,
+        mu_front: Optional[float] = None,
+        mu_rear: Optional[float] = None,
+        k_front: Optional[float] = None,
+        k_rear: Optional[float] = None,
+        kt_front: Optional[float] = None,
+        kt_rear: Optional[float] = None,
+        seat_x: Optional[float] = None,
+    ) -> HalfCar: ...
+    @staticmethod
+    def from_axles(
+        front: QuarterCar,
+        rear: QuarterCar,
+        wheelbase: float = 2.7,
+        dynamic_index: float = 1.2,
+        seat_x: float = 0.3,
+    ) -> HalfCar: ...
+    @staticmethod
+    def paper_axles() -> HalfCar: ...
+    def to_dict(self) -> Dict[str, float]: ...
+    @property
+    def wheelbase(self) -> float: ...
+    @property
+    def dynamic_index(self) -> float: ...
+
+def half_car_variances(
+    car: HalfCar, road: Road, speed: float, front: Tuple[float, float], rear: Tuple[float, float]
+) -> Dict[str, float]: ...
+def half_car_variances_grad(
+    car: HalfCar, road: Road, speed: float, front: Tuple[float, float], rear: Tuple[float, float]
+) -> Dict[str, Tuple[float, Tuple[float, float, float, float]]]: ...
 def weighted_accel_variance(
     car: QuarterCar,
     road: Road,

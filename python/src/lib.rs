@@ -11,6 +11,7 @@ mod damping;
 mod errors;
 mod fmu;
 mod frequency_response;
+mod half_car;
 mod interrupt;
 mod minimize;
 mod noise;
@@ -51,6 +52,8 @@ mod _native {
     use crate::fmu::export_fmu;
     #[pymodule_export]
     use crate::frequency_response::frequency_response;
+    #[pymodule_export]
+    use crate::half_car::{PyHalfCar, half_car_variances, half_car_variances_grad};
     #[pymodule_export]
     use crate::minimize::sqp_minimize;
     #[pymodule_export]

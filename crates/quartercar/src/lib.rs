@@ -10,6 +10,8 @@
 //!   [`variance_gradient`], [`variance_gradients`]);
 //! - the spectral integrals behind them, reusable for larger models ([`integral`]);
 //! - frequency responses for plots ([`frequency_response`]);
+//! - the half car in the pitch plane with the rear wheel on the front wheel's delayed road
+//!   ([`half_car`]);
 //! - the one state-space form of the car ([`state_space`]): the matrices behind the Lyapunov
 //!   reference variances, the Kalman design ([`observer`]), the simulation ([`simulation`]) and
 //!   the exported linear model ([`state_space::state_space`]).
@@ -22,6 +24,7 @@ mod damping;
 mod double_double;
 mod error;
 mod frequency_response;
+pub mod half_car;
 pub mod integral;
 mod output;
 mod polynomial;

@@ -1,0 +1,20 @@
+//! The half car (pitch plane): body heave and pitch, a front and a rear unsprung mass, a
+//! modified skyhook damper at each axle, and the rear wheel on the front wheel's road delayed by
+//! the wheelbase over the speed (`docs/model.md` §14).
+//!
+//! - [`HalfCar`]: the parameters, built directly or from two quarter cars
+//!   ([`HalfCar::from_axles`]);
+//! - [`HalfCarPlant`]: the 10-state linear system with the two road filters;
+//! - [`half_car_covariance`], [`half_car_variances`]: the exact stationary covariance with the
+//!   delayed rear input, and the variances of every [`HalfCarOutput`];
+//!   [`half_car_variance_gradients`]: their exact derivatives in the four damping coefficients.
+
+mod covariance;
+mod gradient;
+mod plant;
+mod vehicle;
+
+pub use covariance::{HalfCarVariances, half_car_covariance, half_car_variances};
+pub use gradient::half_car_variance_gradients;
+pub use plant::{HALF_CAR_STATES, HalfCarOutput, HalfCarPlant};
+pub use vehicle::{HalfCar, HalfCarFields};

@@ -1,0 +1,61 @@
+"""The half car from Python: construction and validation, the decoupled case against the
+quarter car, the delay's effect, gradients against differences."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+import semiactive as sa
+
+
+def test_defaults_and_validation() -> None:
+    car = sa.HalfCar()
+    assert car == sa.HalfCar.paper_axles()
+    d = car.to_dict()
+    assert d["ms"] == pytest.approx(2 * 412.5) and car.wheelbase == pytest.approx(2.7)
+    assert car.dynamic_index == pytest.approx(1.2)
+    assert sa.HalfCar(**d) == car
+    with pytest.raises(sa.ParameterError, match="iy"):
+        sa.HalfCar(iy=-1.0)
+    with pytest.raises(sa.ParameterError, match="seat_x"):
+        sa.HalfCar(seat_x=10.0)
+    with pytest.raises(sa.ParameterError, match="dynamic_index"):
+        sa.HalfCar.from_axles(sa.QuarterCar(), sa.QuarterCar(), dynamic_index=math.nan)
+    with pytest.raises(sa.DampingError, match="rear"):
+        sa.half_car_variances(car, sa.Road.asphalt(), 20.0, (1000.0, 0.0), (-1.0, 0.0))
+    with pytest.raises(sa.ParameterError, match="speed"):
+        sa.half_car_variances(car, sa.Road.asphalt(), 0.0, (1000.0, 0.0), (1000.0, 0.0))
+
+
+def test_decoupled_half_car_is_two_quarter_cars() -> None:
+    front, rear = sa.QuarterCar(), sa.QuarterCar(ms=380.0, mu=46.0, k=38000.0, kt=200000.0)
+    car = sa.HalfCar.from_axles(front, rear, wheelbase=2.6, dynamic_index=1.0, seat_x=0.0)
+    v = sa.half_car_variances(car, sa.Road.rough(), 15.0, (900.0, 2500.0), (1400.0, 0.0))
+    qf = sa.variances(front, sa.Road.rough(), 15.0, 900.0, 2500.0)
+    qr = sa.variances(rear, sa.Road.rough(), 15.0, 1400.0, 0.0)
+    assert v["front_body_accel"] == pytest.approx(qf["sprung_accel"], rel=1e-9)
+    assert v["rear_rattle"] == pytest.approx(qr["rattle_space"], rel=1e-9)
+    assert v["front_dynamic_load"] == pytest.approx(qf["dynamic_load"], rel=1e-9)
+
+
+def test_the_wheelbase_delay_shapes_pitch_and_gradients_are_exact() -> None:
+    car = sa.HalfCar()
+    road = sa.Road.asphalt()
+    # the pitch acceleration depends on the speed through the delay, not only through the
+    # road's spectrum: its ratio to the heave's changes with the speed
+    ratios = []
+    for speed in (5.0, 10.0, 20.0, 40.0):
+        v = sa.half_car_variances(car, road, speed, (800.0, 2000.0), (800.0, 2000.0))
+        ratios.append(v["pitch_accel"] / v["heave_accel"])
+    assert max(ratios) / min(ratios) > 1.2, ratios
+    g = sa.half_car_variances_grad(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0))
+    value, grad = g["seat_accel"]
+    h = 0.1
+    up = sa.half_car_variances(car, road, 20.0, (800.0, 2000.0 + h), (900.0, 1500.0))["seat_accel"]
+    down = sa.half_car_variances(car, road, 20.0, (800.0, 2000.0 - h), (900.0, 1500.0))["seat_accel"]
+    assert grad[1] == pytest.approx((up - down) / (2 * h), rel=1e-5)
+    assert value == pytest.approx(
+        sa.half_car_variances(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0))["seat_accel"], rel=1e-14
+    )
