@@ -9,7 +9,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use semiactive::quartercar::comfort::{
     Weighting, weighted_accel_variance, weighted_accel_variance_gradient,
 };
-use semiactive::quartercar::half_car::{HalfCar, half_car_variance_gradients, half_car_variances};
+use semiactive::quartercar::half_car::{
+    HalfCar, half_car_band_variances, half_car_variance_gradients, half_car_variances,
+};
 use semiactive::quartercar::state_space::lyapunov_variances;
 use semiactive::quartercar::{
     Band, Damping, Output, QuarterCar, RandomResponse, Road, variance_gradient,
@@ -126,6 +128,12 @@ fn benches(c: &mut Criterion) {
         (Damping::new(700.0, 3000.0).unwrap(), Damping::new(1200.0, 1000.0).unwrap());
     g.bench_function("half car, 11 full-band variances (delayed rear road)", |b| {
         b.iter(|| half_car_variances(&half, front, rear, &road, black_box(speed)).unwrap())
+    });
+    let band48 = Band::new(4.0, 8.0).unwrap();
+    g.bench_function("half car, 11 variances 4-8 Hz (checked quadrature)", |b| {
+        b.iter(|| {
+            half_car_band_variances(&half, front, rear, &road, black_box(speed), band48).unwrap()
+        })
     });
     g.bench_function("half car, 11 full-band variances with gradients", |b| {
         b.iter(|| half_car_variance_gradients(&half, front, rear, &road, black_box(speed)).unwrap())

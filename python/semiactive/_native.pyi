@@ -38,6 +38,7 @@ __all__ = [
     "check_band",
     "comfort_class",
     "frequency_response",
+    "half_car_frequency_response",
     "half_car_variances",
     "half_car_variances_grad",
     "loss_chain_run",
@@ -247,8 +248,20 @@ class HalfCar:
     def dynamic_index(self) -> float: ...
 
 def half_car_variances(
-    car: HalfCar, road: Road, speed: float, front: Tuple[float, float], rear: Tuple[float, float]
+    car: HalfCar,
+    road: Road,
+    speed: float,
+    front: Tuple[float, float],
+    rear: Tuple[float, float],
+    band: _Band = None,
 ) -> Dict[str, float]: ...
+def half_car_frequency_response(
+    car: HalfCar,
+    speed: float,
+    front: Tuple[float, float],
+    rear: Tuple[float, float],
+    freqs_hz: List[float],
+) -> Dict[str, NDArray[np.complex128]]: ...
 def half_car_variances_grad(
     car: HalfCar, road: Road, speed: float, front: Tuple[float, float], rear: Tuple[float, float]
 ) -> Dict[str, Tuple[float, Tuple[float, float, float, float]]]: ...

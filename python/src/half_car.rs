@@ -1,10 +1,11 @@
 //! `semiactive.HalfCar` and the half car's exact variances (`semiactive_quartercar::half_car`).
 
+use numpy::{Complex64, IntoPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use semiactive_quartercar::half_car::{
-    HalfCar, HalfCarFields, HalfCarOutput, HalfCarVariances, half_car_variance_gradients,
-    half_car_variances as rust_variances,
+    HalfCar, HalfCarFields, HalfCarOutput, HalfCarVariances, half_car_band_variances,
+    half_car_frequency_response as rust_response, half_car_variance_gradients,
 };
 use semiactive_quartercar::{Damping, ModelError};
 
@@ -153,12 +154,14 @@ fn to_dict<'py>(py: Python<'py>, v: &HalfCarVariances) -> PyResult<Bound<'py, Py
 /// front_/rear_tyre_deflection, front_/rear_dynamic_load) for the modified skyhook dampers
 /// `front` and `rear` = (c1, c2) [Ns/m] on `road` at `speed` [m/s], the rear wheel on the front
 /// wheel's road delayed by the wheelbase over the speed (a Lyapunov solve with the delay exact,
-/// `docs/model.md` §14).
+/// `docs/model.md` §14); over `band` = (f1, f2) [Hz] (f2 None for infinity; None: the whole axis)
+/// by adaptive quadrature with its error bound checked (1e-9 relative).
 ///
-/// Raises ParameterError (speed), DampingError (naming the axle: "front: ..." or "rear: ..."),
+/// Raises BandError, NumericalRangeError (a band the quadrature cannot deliver to 1e-9),
+/// ParameterError (speed), DampingError (naming the axle: "front: ..." or "rear: ..."),
 /// SemiactiveError if the closed loop is not stable.
 #[pyfunction]
-#[pyo3(signature = (car, road, speed, front, rear))]
+#[pyo3(signature = (car, road, speed, front, rear, band=None))]
 pub fn half_car_variances<'py>(
     py: Python<'py>,
     car: PyRef<'_, PyHalfCar>,
@@ -166,10 +169,54 @@ pub fn half_car_variances<'py>(
     speed: f64,
     front: (f64, f64),
     rear: (f64, f64),
+    band: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (f, r) = dampers(front, rear)?;
-    let v = rust_variances(&car.inner, f, r, &road.inner, speed).map_err(model_error)?;
+    let band = crate::args::band(band)?;
+    let (car, road) = (car.inner, road.inner);
+    let v = py
+        .detach(|| half_car_band_variances(&car, f, r, &road, speed, band))
+        .map_err(model_error)?;
     to_dict(py, &v)
+}
+
+/// The complex response of every output to the road under the front wheel (the rear wheel's
+/// delayed by the wheelbase over `speed`) at each frequency of `freqs_hz` [Hz]: a dict name ->
+/// complex array of gains (output unit per metre of road), at most 100 000 frequencies.
+///
+/// Raises ParameterError (speed), DampingError, FrequencyError (a negative or non-finite
+/// frequency), ShapeError (too many frequencies).
+#[pyfunction]
+#[pyo3(signature = (car, speed, front, rear, freqs_hz))]
+pub fn half_car_frequency_response<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyHalfCar>,
+    speed: f64,
+    front: (f64, f64),
+    rear: (f64, f64),
+    freqs_hz: Vec<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    const MAX_FREQUENCIES: usize = 100_000;
+    if freqs_hz.len() > MAX_FREQUENCIES {
+        return Err(crate::errors::ShapeError::new_err(format!(
+            "freqs_hz: at most {MAX_FREQUENCIES} frequencies, got {}",
+            freqs_hz.len()
+        )));
+    }
+    let (f, r) = dampers(front, rear)?;
+    let mut columns: Vec<Vec<Complex64>> =
+        (0..11).map(|_| Vec::with_capacity(freqs_hz.len())).collect();
+    for &hz in &freqs_hz {
+        let h = rust_response(&car.inner, f, r, speed, hz).map_err(model_error)?;
+        for (col, (_, v)) in columns.iter_mut().zip(h) {
+            col.push(Complex64::new(v.re, v.im));
+        }
+    }
+    let d = PyDict::new(py);
+    for (o, col) in HalfCarOutput::ALL.iter().zip(columns) {
+        d.set_item(o.name(), col.into_pyarray(py))?;
+    }
+    Ok(d)
 }
 
 /// The variances (as half_car_variances) and their exact derivatives with respect to

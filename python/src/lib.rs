@@ -53,7 +53,9 @@ mod _native {
     #[pymodule_export]
     use crate::frequency_response::frequency_response;
     #[pymodule_export]
-    use crate::half_car::{PyHalfCar, half_car_variances, half_car_variances_grad};
+    use crate::half_car::{
+        PyHalfCar, half_car_frequency_response, half_car_variances, half_car_variances_grad,
+    };
     #[pymodule_export]
     use crate::minimize::sqp_minimize;
     #[pymodule_export]

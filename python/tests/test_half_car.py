@@ -59,3 +59,29 @@ def test_the_wheelbase_delay_shapes_pitch_and_gradients_are_exact() -> None:
     assert value == pytest.approx(
         sa.half_car_variances(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0))["seat_accel"], rel=1e-14
     )
+
+
+def test_band_variances_and_frequency_response() -> None:
+    car = sa.HalfCar()
+    road = sa.Road.concrete()
+    full = sa.half_car_variances(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0))
+    parts = [
+        sa.half_car_variances(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0), band=b)
+        for b in [(0.0, 4.0), (4.0, 8.0), (8.0, None)]
+    ]
+    for name, value in full.items():
+        assert sum(p[name] for p in parts) == pytest.approx(value, rel=1e-8), name
+    h = sa.half_car_frequency_response(car, 20.0, (800.0, 2000.0), (900.0, 1500.0), [0.5, 1.2, 10.0])
+    assert set(h) == set(full) and h["seat_accel"].shape == (3,) and h["seat_accel"].dtype == complex
+    with pytest.raises(sa.FrequencyError):
+        sa.half_car_frequency_response(car, 20.0, (800.0, 2000.0), (900.0, 1500.0), [-1.0])
+    with pytest.raises(sa.BandError):
+        sa.half_car_variances(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0), band=(5.0, 1.0))
+
+
+def test_half_car_response_figure() -> None:
+    pytest.importorskip("matplotlib")
+    from semiactive.plotting import half_car_response_figure
+
+    fig = half_car_response_figure(sa.HalfCar(), 20.0, (800.0, 2000.0), (900.0, 1500.0))
+    assert len(fig.axes) == 3

@@ -263,3 +263,69 @@ fn gradients_match_central_differences() {
         }
     }
 }
+
+#[test]
+fn band_variances_match_the_quarter_cars_and_add_up() {
+    use semiactive_quartercar::half_car::{half_car_band_variances, half_car_frequency_response};
+    let front = QuarterCar::paper();
+    let rear = QuarterCar::new(380.0, 46.0, 38_000.0, 200_000.0, 0.09).unwrap();
+    let decoupled = HalfCar::from_axles(&front, &rear, 2.6, 1.0, 0.0).unwrap();
+    let (df, dr) = (Damping::new(900.0, 2500.0).unwrap(), Damping::new(1400.0, 300.0).unwrap());
+    let (road, speed) = (Road::asphalt(), 20.0);
+    for band in [
+        Band::new(0.0, 4.0).unwrap(),
+        Band::new(4.0, 8.0).unwrap(),
+        Band::new(12.0, f64::INFINITY).unwrap(),
+    ] {
+        let v = half_car_band_variances(&decoupled, df, dr, &road, speed, band).unwrap();
+        let qf = variances(&front, &road, speed, df, band).unwrap();
+        let qr = variances(&rear, &road, speed, dr, band).unwrap();
+        for (o, q) in [
+            (HalfCarOutput::FrontBodyAccel, qf[Output::SprungAccel]),
+            (HalfCarOutput::FrontDynamicLoad, qf[Output::DynamicLoad]),
+            (HalfCarOutput::RearRattle, qr[Output::RattleSpace]),
+            (HalfCarOutput::RearTyreDeflection, qr[Output::TyreDeflection]),
+        ] {
+            let e = rel(v.get(o), q);
+            assert!(e < 1e-8, "{band:?} {}: {} vs {q} ({e:.2e})", o.name(), v.get(o));
+        }
+    }
+    // the coupled car: the bands add up to the exact full-band value
+    let car = HalfCar::paper_axles();
+    let edges = [0.0, 1.0, 4.0, 8.0, 12.0, f64::INFINITY];
+    let full = half_car_variances(&car, df, dr, &road, speed).unwrap();
+    let mut sum = [0.0; 11];
+    for w in edges.windows(2) {
+        let v = half_car_band_variances(&car, df, dr, &road, speed, Band::new(w[0], w[1]).unwrap())
+            .unwrap();
+        for (i, o) in HalfCarOutput::ALL.iter().enumerate() {
+            sum[i] += v.get(*o);
+        }
+    }
+    for (i, o) in HalfCarOutput::ALL.iter().enumerate() {
+        assert!(rel(sum[i], full.get(*o)) < 1e-8, "{}: {} vs {}", o.name(), sum[i], full.get(*o));
+    }
+    // the decoupled car's response: the front axle's is its quarter car's; the rear axle's is
+    // its quarter car's delayed by the wheelbase over the speed
+    let tau = decoupled.wheelbase() / speed;
+    for f in [0.0, 1.3, 10.0, 40.0] {
+        let h = half_car_frequency_response(&decoupled, df, dr, speed, f).unwrap();
+        let get = |o: HalfCarOutput| h.iter().find(|x| x.0 == o).unwrap().1;
+        let qf = semiactive_quartercar::frequency_response(&front, df, Output::SprungAccel, &[f])
+            .unwrap()[0];
+        let qr = semiactive_quartercar::frequency_response(&rear, dr, Output::RattleSpace, &[f])
+            .unwrap()[0];
+        let delay = Complex::new(0.0, -2.0 * core::f64::consts::PI * f * tau).exp();
+        let (a, b) = (get(HalfCarOutput::FrontBodyAccel), get(HalfCarOutput::RearRattle));
+        assert!((a - qf).norm() <= 1e-9 * qf.norm().max(1e-3), "{f} Hz: {a} vs {qf}");
+        assert!(
+            (b - qr * delay).norm() <= 1e-9 * qr.norm().max(1e-12),
+            "{f} Hz: {b} vs {}",
+            qr * delay
+        );
+    }
+    assert!(matches!(
+        half_car_frequency_response(&car, df, dr, speed, -1.0),
+        Err(ModelError::InvalidFrequency { .. })
+    ));
+}

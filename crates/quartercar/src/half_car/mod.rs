@@ -7,14 +7,18 @@
 //! - [`HalfCarPlant`]: the 10-state linear system with the two road filters;
 //! - [`half_car_covariance`], [`half_car_variances`]: the exact stationary covariance with the
 //!   delayed rear input, and the variances of every [`HalfCarOutput`];
-//!   [`half_car_variance_gradients`]: their exact derivatives in the four damping coefficients.
+//!   [`half_car_variance_gradients`]: their exact derivatives in the four damping coefficients;
+//! - [`half_car_frequency_response`], [`half_car_band_variances`]: the response to the road, and
+//!   band-limited variances by checked quadrature.
 
 mod covariance;
+mod frequency;
 mod gradient;
 mod plant;
 mod vehicle;
 
 pub use covariance::{HalfCarVariances, half_car_covariance, half_car_variances};
+pub use frequency::{HALF_CAR_BAND_ACCEPT, half_car_band_variances, half_car_frequency_response};
 pub use gradient::half_car_variance_gradients;
 pub use plant::{HALF_CAR_STATES, HalfCarOutput, HalfCarPlant};
 pub use vehicle::{HalfCar, HalfCarFields};

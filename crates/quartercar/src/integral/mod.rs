@@ -33,5 +33,6 @@ pub use quadrature::band_integral_by_quadrature;
 pub(crate) use band_input::BandEdges;
 pub(crate) use partial_fractions::{EPS, log_terms, poles_are_separated};
 pub(crate) use quadrature::{
-    QUADRATURE_ACCEPT, inaccurate, resonance_breaks, spectral_band_quadrature,
+    QUADRATURE_ACCEPT, Quadrature, gauss_kronrod_adaptive, inaccurate, resonance_breaks,
+    spectral_band_quadrature,
 };
