@@ -11,6 +11,7 @@ use semiactive::quartercar::comfort::{
 };
 use semiactive::quartercar::half_car::{
     HalfCar, half_car_band_variances, half_car_variance_gradients, half_car_variances,
+    half_car_weighted_seat_variance,
 };
 use semiactive::quartercar::state_space::lyapunov_variances;
 use semiactive::quartercar::{
@@ -133,6 +134,12 @@ fn benches(c: &mut Criterion) {
     g.bench_function("half car, 11 variances 4-8 Hz (checked quadrature)", |b| {
         b.iter(|| {
             half_car_band_variances(&half, front, rear, &road, black_box(speed), band48).unwrap()
+        })
+    });
+    g.bench_function("half car, weighted seat acceleration a_w^2 (Wk, 18 states)", |b| {
+        b.iter(|| {
+            half_car_weighted_seat_variance(&half, front, rear, &road, black_box(speed), wk)
+                .unwrap()
         })
     });
     g.bench_function("half car, 11 full-band variances with gradients", |b| {

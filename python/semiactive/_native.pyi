@@ -41,6 +41,7 @@ __all__ = [
     "half_car_frequency_response",
     "half_car_variances",
     "half_car_variances_grad",
+    "half_car_weighted_seat_variance",
     "loss_chain_run",
     "optimize_band",
     "optimize_schedule",
@@ -262,6 +263,14 @@ def half_car_frequency_response(
     rear: Tuple[float, float],
     freqs_hz: List[float],
 ) -> Dict[str, NDArray[np.complex128]]: ...
+def half_car_weighted_seat_variance(
+    car: HalfCar,
+    road: Road,
+    speed: float,
+    front: Tuple[float, float],
+    rear: Tuple[float, float],
+    weighting: str = "Wk",
+) -> float: ...
 def half_car_variances_grad(
     car: HalfCar, road: Road, speed: float, front: Tuple[float, float], rear: Tuple[float, float]
 ) -> Dict[str, Tuple[float, Tuple[float, float, float, float]]]: ...

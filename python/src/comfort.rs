@@ -12,7 +12,7 @@ use crate::errors::{ParameterError, model_error};
 use crate::road::PyRoad;
 use crate::vehicle::PyQuarterCar;
 
-fn weighting(name: &str) -> PyResult<Weighting> {
+pub(crate) fn weighting(name: &str) -> PyResult<Weighting> {
     match name {
         "Wk" | "wk" => Ok(Weighting::Wk),
         "Wd" | "wd" => Ok(Weighting::Wd),

@@ -6,6 +6,7 @@ use pyo3::types::PyDict;
 use semiactive_quartercar::half_car::{
     HalfCar, HalfCarFields, HalfCarOutput, HalfCarVariances, half_car_band_variances,
     half_car_frequency_response as rust_response, half_car_variance_gradients,
+    half_car_weighted_seat_variance as rust_weighted,
 };
 use semiactive_quartercar::{Damping, ModelError};
 
@@ -241,4 +242,27 @@ pub fn half_car_variances_grad<'py>(
         d.set_item(o.name(), (v.get(o), (g[0].get(o), g[1].get(o), g[2].get(o), g[3].get(o))))?;
     }
     Ok(d)
+}
+
+/// The ISO 2631-1 weighted seat acceleration's variance `a_w^2` [(m/s^2)^2] of the half car
+/// (`Wk`, the default, for a seated occupant's vertical axis, or `Wd`), exactly with the
+/// wheelbase delay (the weighting's sections appended to the state, `docs/model.md` §14.5).
+///
+/// Raises ParameterError (speed), DampingError, UnknownNameError (weighting), SemiactiveError
+/// for an unstable car.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, front, rear, weighting="Wk"))]
+pub fn half_car_weighted_seat_variance(
+    py: Python<'_>,
+    car: PyRef<'_, PyHalfCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    front: (f64, f64),
+    rear: (f64, f64),
+    weighting: &str,
+) -> PyResult<f64> {
+    let w = crate::comfort::weighting(weighting)?;
+    let (f, r) = dampers(front, rear)?;
+    let (car, road) = (car.inner, road.inner);
+    py.detach(|| rust_weighted(&car, f, r, &road, speed, w)).map_err(model_error)
 }

@@ -55,6 +55,7 @@ mod _native {
     #[pymodule_export]
     use crate::half_car::{
         PyHalfCar, half_car_frequency_response, half_car_variances, half_car_variances_grad,
+        half_car_weighted_seat_variance,
     };
     #[pymodule_export]
     use crate::minimize::sqp_minimize;

@@ -85,3 +85,16 @@ def test_half_car_response_figure() -> None:
 
     fig = half_car_response_figure(sa.HalfCar(), 20.0, (800.0, 2000.0), (900.0, 1500.0))
     assert len(fig.axes) == 3
+
+
+def test_weighted_seat_acceleration() -> None:
+    front, rear = sa.QuarterCar(), sa.QuarterCar(ms=380.0, mu=46.0, k=38000.0, kt=200000.0)
+    a = sa.HalfCar.from_axles(front, rear, wheelbase=2.6, dynamic_index=1.0, seat_x=0.0).to_dict()["a"]
+    over_front = sa.HalfCar.from_axles(front, rear, wheelbase=2.6, dynamic_index=1.0, seat_x=a)
+    v = sa.half_car_weighted_seat_variance(over_front, sa.Road.concrete(), 20.0, (900.0, 2500.0), (1400.0, 300.0))
+    q = sa.weighted_accel_variance(front, sa.Road.concrete(), 20.0, 900.0, 2500.0)
+    assert v == pytest.approx(q, rel=1e-9)
+    raw = sa.half_car_variances(over_front, sa.Road.concrete(), 20.0, (900.0, 2500.0), (1400.0, 300.0))["seat_accel"]
+    assert 0.2 * raw < v < raw  # Wk passes about half of a body's acceleration
+    with pytest.raises(sa.UnknownNameError, match="weighting"):
+        sa.half_car_weighted_seat_variance(over_front, sa.Road.concrete(), 20.0, (900.0, 2500.0), (1.0, 0.0), "Wz")

@@ -329,3 +329,80 @@ fn band_variances_match_the_quarter_cars_and_add_up() {
         Err(ModelError::InvalidFrequency { .. })
     ));
 }
+
+#[test]
+fn weighted_seat_acceleration_is_the_quarter_cars_over_a_decoupled_axle_and_matches_quadrature() {
+    use semiactive_quartercar::comfort::{Weighting, weighted_accel_variance};
+    use semiactive_quartercar::half_car::{
+        half_car_frequency_response, half_car_weighted_seat_variance,
+    };
+    let front = QuarterCar::paper();
+    let rear = QuarterCar::new(380.0, 46.0, 38_000.0, 200_000.0, 0.09).unwrap();
+    let (df, dr) = (Damping::new(900.0, 2500.0).unwrap(), Damping::new(1400.0, 300.0).unwrap());
+    let (road, speed) = (Road::concrete(), 20.0);
+    // DI = 1 with the seat over the front axle: the front quarter car's a_w exactly
+    let probe = HalfCar::from_axles(&front, &rear, 2.6, 1.0, 0.0).unwrap();
+    let a = probe.fields().a;
+    let over_front = HalfCar::from_axles(&front, &rear, 2.6, 1.0, a).unwrap();
+    for w in [Weighting::Wk, Weighting::Wd] {
+        let v = half_car_weighted_seat_variance(&over_front, df, dr, &road, speed, w).unwrap();
+        let q = weighted_accel_variance(&front, &road, speed, df, w, Band::FULL).unwrap();
+        assert!(rel(v, q) < 1e-9, "{w:?}: {v} vs {q} ({:.2e})", rel(v, q));
+    }
+    // the coupled car: against the quadrature of |W H_seat|^2 S over the delayed road
+    let car = HalfCar::paper_axles();
+    let v = half_car_weighted_seat_variance(&car, df, dr, &road, speed, Weighting::Wk).unwrap();
+    let alpha = road.a() * speed;
+    let s2 = road.sigma() * road.sigma();
+    let wk = Weighting::Wk.filter();
+    let f = |w: f64| {
+        let hz = w / (2.0 * core::f64::consts::PI);
+        let h = half_car_frequency_response(&car, df, dr, speed, hz).unwrap();
+        let seat = h.iter().find(|x| x.0 == HalfCarOutput::SeatAccel).unwrap().1;
+        (seat * wk.at_hz(hz)).norm_sqr() * 2.0 * alpha * s2 / (w * w + alpha * alpha)
+    };
+    // 16-point Gauss-Legendre on geometric panels (ratio 1.03) from 1e-3 to 1e4 rad/s; the
+    // weighting falls as w^-3 above 100 Hz, so the tail is negligible
+    let (x, wt) = gauss_legendre_16();
+    let mut total = 0.0;
+    let mut lo = 1e-3_f64;
+    while lo < 1e4 {
+        let hi = (lo * 1.03).min(lo + core::f64::consts::PI / (2.0 * car.wheelbase() / speed));
+        let (m, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+        total += (0..16).map(|i| wt[i] * r * f(m + r * x[i])).sum::<f64>();
+        lo = hi;
+    }
+    let q = total / core::f64::consts::PI;
+    assert!(rel(v, q) < 1e-7, "{v} vs quadrature {q} ({:.2e})", rel(v, q));
+}
+
+/// Nodes and weights of the 16-point Gauss-Legendre rule on `[-1, 1]` (Newton on `P_16`).
+fn gauss_legendre_16() -> ([f64; 16], [f64; 16]) {
+    // P_16(t) and P_15(t) by the three-term recurrence
+    let legendre = |t: f64| {
+        let (mut p0, mut p1) = (1.0, t);
+        for k in 2..=16 {
+            let p2 = ((2 * k - 1) as f64 * t * p1 - (k - 1) as f64 * p0) / k as f64;
+            p0 = p1;
+            p1 = p2;
+        }
+        (p1, p0)
+    };
+    let (mut x, mut w) = ([0.0; 16], [0.0; 16]);
+    for i in 0..16 {
+        let mut t = (core::f64::consts::PI * (i as f64 + 0.75) / 16.5).cos();
+        for _ in 0..100 {
+            let (p, q) = legendre(t);
+            let step = p / (16.0 * (t * p - q) / (t * t - 1.0));
+            t -= step;
+            if step.abs() < 1e-15 {
+                break;
+            }
+        }
+        let (p, q) = legendre(t);
+        let d = 16.0 * (t * p - q) / (t * t - 1.0);
+        x[i] = t;
+        w[i] = 2.0 / ((1.0 - t * t) * d * d);
+    }
+    (x, w)
+}

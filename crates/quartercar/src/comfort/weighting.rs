@@ -63,25 +63,41 @@ impl Weighting {
         }
     }
 
-    /// The weighting's transfer function `W(s)` as polynomials (degree 5 over 8 for `W_k`, 3 over
-    /// 6 for `W_d`: strictly proper, stable).
-    pub fn filter(self) -> WeightingFilter {
+    /// The weighting as a cascade of second-order sections `(num, den)`, ascending coefficients
+    /// in `s` `rad/s`, each denominator monic: `H_h`, `H_l`, `H_t` and (`W_k` only) `H_s` of the
+    /// module documentation, in that order; their product is [`Self::filter`].
+    pub fn sections(self) -> Vec<([f64; 3], [f64; 3])> {
         let w = |f: f64| 2.0 * PI * f;
         let (w1, q1, w2, q2) = (w(0.4), 1.0 / SQRT_2, w(100.0), 1.0 / SQRT_2);
         let (w3, w4, q4) = match self {
             Self::Wk => (w(12.5), w(12.5), 0.63),
             Self::Wd => (w(2.0), w(2.0), 0.63),
         };
-        // H_h H_l: s^2 w2^2 / ((s^2 + w1 s/Q1 + w1^2)(s^2 + w2 s/Q2 + w2^2))
-        let mut num = vec![0.0, 0.0, w2 * w2];
-        let mut den = multiply(&[w1 * w1, w1 / q1, 1.0], &[w2 * w2, w2 / q2, 1.0]);
-        // H_t = (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2) = (w4^2 / w3)(s + w3) / (s^2 + w4 s/Q4 + w4^2)
-        num = multiply(&num, &[w4 * w4, w4 * w4 / w3]);
-        den = multiply(&den, &[w4 * w4, w4 / q4, 1.0]);
+        let mut out = vec![
+            // H_h = s^2 / (s^2 + w1 s/Q1 + w1^2), H_l = w2^2 / (s^2 + w2 s/Q2 + w2^2)
+            ([0.0, 0.0, 1.0], [w1 * w1, w1 / q1, 1.0]),
+            ([w2 * w2, 0.0, 0.0], [w2 * w2, w2 / q2, 1.0]),
+            // H_t = (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2) = (w4^2 / w3)(s + w3) / (s^2 + w4 s/Q4 + w4^2)
+            ([w4 * w4, w4 * w4 / w3, 0.0], [w4 * w4, w4 / q4, 1.0]),
+        ];
         if self == Self::Wk {
             let (w5, q5, w6, q6) = (w(2.37), 0.91, w(3.35), 0.91);
-            num = multiply(&num, &[w5 * w5, w5 / q5, 1.0]);
-            den = multiply(&den, &[w6 * w6, w6 / q6, 1.0]);
+            out.push(([w5 * w5, w5 / q5, 1.0], [w6 * w6, w6 / q6, 1.0]));
+        }
+        out
+    }
+
+    /// The weighting's transfer function `W(s)` as polynomials (degree 5 over 8 for `W_k`, 3 over
+    /// 6 for `W_d`: strictly proper, stable): the product of [`Self::sections`].
+    pub fn filter(self) -> WeightingFilter {
+        let (mut num, mut den) = (vec![1.0], vec![1.0]);
+        for (n, d) in self.sections() {
+            num = multiply(&num, &n);
+            den = multiply(&den, &d);
+        }
+        // drop the leading zeros of the numerator (H_l, H_t are of lower degree)
+        while num.len() > 1 && num.last() == Some(&0.0) {
+            num.pop();
         }
         WeightingFilter { num, den }
     }

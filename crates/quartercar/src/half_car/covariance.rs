@@ -14,7 +14,7 @@
 //! factorisation of the Kronecker form `I (x) A + A (x) I` (100 unknowns) and one matrix
 //! exponential: no approximation of the delay (`docs/model.md` §14.2).
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
 use super::plant::{HALF_CAR_STATES, HalfCarOutput, HalfCarPlant, Matrix10, Vector10};
 use super::vehicle::HalfCar;
@@ -119,6 +119,41 @@ fn covariance(plant: &HalfCarPlant) -> Result<Matrix10, ModelError> {
     let cross = (a * plant.delay_s).exp() * x;
     let p = p_ff + p_rr + cross + cross.transpose();
     let p = 0.5 * (p + p.transpose());
+    if p.iter().all(|v| v.is_finite()) {
+        Ok(p)
+    } else {
+        Err(ModelError::Unstable { detail: "the half car's covariance is not finite" })
+    }
+}
+
+/// [`covariance`] for a system of any size `n` (dynamic matrices; the Kronecker form has `n^2`
+/// unknowns): the stationary covariance of `x' = A x + B_f w(t) + B_r w(t - tau)`.
+pub(crate) fn delayed_covariance_dyn(
+    a: &DMatrix<f64>,
+    b_front: &DVector<f64>,
+    b_rear: &DVector<f64>,
+    tau: f64,
+) -> Result<DMatrix<f64>, ModelError> {
+    let n = a.nrows();
+    if !a.complex_eigenvalues().iter().all(|l| l.re < 0.0 && l.re.is_finite()) {
+        return Err(ModelError::Unstable { detail: "the half car's closed loop is not stable" });
+    }
+    let eye = DMatrix::<f64>::identity(n, n);
+    let kron = eye.kronecker(a) + a.kronecker(&eye);
+    let lu = kron.lu();
+    let solve = |b1: &DVector<f64>, b2: &DVector<f64>| {
+        let q = b1 * b2.transpose();
+        let rhs = DVector::<f64>::from_iterator(n * n, q.iter().map(|x| -x));
+        lu.solve(&rhs)
+            .map(|s| DMatrix::<f64>::from_iterator(n, n, s.iter().copied()))
+            .ok_or(ModelError::Unstable { detail: "the half car's Lyapunov equation is singular" })
+    };
+    let p_ff = solve(b_front, b_front)?;
+    let p_rr = solve(b_rear, b_rear)?;
+    let x = solve(b_front, b_rear)?;
+    let cross = (a * tau).exp() * x;
+    let p = p_ff + p_rr + &cross + cross.transpose();
+    let p = (&p + p.transpose()) * 0.5;
     if p.iter().all(|v| v.is_finite()) {
         Ok(p)
     } else {
