@@ -57,7 +57,7 @@ def test_the_wheelbase_delay_shapes_pitch_and_gradients_are_exact() -> None:
     down = sa.half_car_variances(car, road, 20.0, (800.0, 2000.0 - h), (900.0, 1500.0))["seat_accel"]
     assert grad[1] == pytest.approx((up - down) / (2 * h), rel=1e-5)
     assert value == pytest.approx(
-        sa.half_car_variances(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0))["seat_accel"], rel=1e-14
+        sa.half_car_variances(car, road, 20.0, (800.0, 2000.0), (900.0, 1500.0))["seat_accel"], rel=1e-12
     )
 
 

@@ -243,7 +243,10 @@ fn gradients_match_central_differences() {
     };
     let (f, r) = (Damping::new(c[0], c[1]).unwrap(), Damping::new(c[2], c[3]).unwrap());
     let (values, grads) = half_car_variance_gradients(&car, f, r, &road, speed).unwrap();
-    assert_eq!(values, var(c));
+    let plain = var(c);
+    for o in HalfCarOutput::ALL {
+        assert!(rel(values.get(o), plain.get(o)) < 1e-12, "{}", o.name());
+    }
     for j in 0..4 {
         let h = 1e-4 * c[j];
         let (mut up, mut down) = (c, c);

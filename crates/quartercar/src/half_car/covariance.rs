@@ -10,19 +10,18 @@
 //! ```
 //!
 //! (the cross term: `E[w(t - s) w(t - s' - tau)] = delta(s - s' - tau)` leaves
-//! `int_0^inf e^{A (u + tau)} B_f B_r^T e^{A^T u} du`). Three Lyapunov-type solves with one
-//! factorisation of the Kronecker form `I (x) A + A (x) I` (100 unknowns) and one matrix
-//! exponential: no approximation of the delay (`docs/model.md` §14.2).
+//! `int_0^inf e^{A (u + tau)} B_f B_r^T e^{A^T u} du`). Three Lyapunov-type solves on one real
+//! Schur form of `A` (Bartels-Stewart) and one matrix exponential: no approximation of the delay
+//! (`docs/model.md` §14.2).
 
-use nalgebra::{DMatrix, DVector, SMatrix, SVector};
+use nalgebra::{DMatrix, DVector};
 
 use super::plant::{HALF_CAR_STATES, HalfCarOutput, HalfCarPlant, Matrix10, Vector10};
 use super::vehicle::HalfCar;
 use crate::damping::Damping;
 use crate::error::ModelError;
 use crate::road::Road;
-
-const N2: usize = HALF_CAR_STATES * HALF_CAR_STATES;
+use crate::state_space::LyapunovSolver;
 
 /// The variances of every [`HalfCarOutput`] (SI units squared).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -100,54 +99,45 @@ pub(crate) fn stable(a: &Matrix10) -> Result<(), ModelError> {
 }
 
 fn covariance(plant: &HalfCarPlant) -> Result<Matrix10, ModelError> {
-    let a = &plant.a;
-    stable(a)?;
-    let eye = Matrix10::identity();
-    // vec is column-major: vec(A P) = (I (x) A) vec(P), vec(P A^T) = (A (x) I) vec(P)
-    let kron: SMatrix<f64, N2, N2> = eye.kronecker(a) + a.kronecker(&eye);
-    let lu = kron.lu();
-    let solve = |b1: &Vector10, b2: &Vector10| {
-        let q = b1 * b2.transpose();
-        let rhs = SVector::<f64, N2>::from_iterator(q.iter().map(|x| -x));
-        lu.solve(&rhs)
-            .map(|s| Matrix10::from_iterator(s.iter().copied()))
-            .ok_or(ModelError::Unstable { detail: "the half car's Lyapunov equation is singular" })
-    };
-    let p_ff = solve(&plant.b_front, &plant.b_front)?;
-    let p_rr = solve(&plant.b_rear, &plant.b_rear)?;
-    let x = solve(&plant.b_front, &plant.b_rear)?;
-    let cross = (a * plant.delay_s).exp() * x;
-    let p = p_ff + p_rr + cross + cross.transpose();
-    let p = 0.5 * (p + p.transpose());
-    if p.iter().all(|v| v.is_finite()) {
-        Ok(p)
+    let d =
+        |m: &Matrix10| DMatrix::from_iterator(HALF_CAR_STATES, HALF_CAR_STATES, m.iter().copied());
+    let v = |b: &Vector10| DVector::from_iterator(HALF_CAR_STATES, b.iter().copied());
+    let p =
+        delayed_covariance_dyn(&d(&plant.a), &v(&plant.b_front), &v(&plant.b_rear), plant.delay_s)?;
+    Ok(Matrix10::from_iterator(p.iter().copied()))
+}
+
+/// The Bartels-Stewart solver of `a`, which must be stable.
+pub(crate) fn lyapunov_solver(a: &DMatrix<f64>) -> Result<LyapunovSolver, ModelError> {
+    let s = LyapunovSolver::new(a)
+        .ok_or(ModelError::Unstable { detail: "the half car's Schur form did not converge" })?;
+    if s.is_stable() {
+        Ok(s)
     } else {
-        Err(ModelError::Unstable { detail: "the half car's covariance is not finite" })
+        Err(ModelError::Unstable { detail: "the half car's closed loop is not stable" })
     }
 }
 
-/// [`covariance`] for a system of any size `n` (dynamic matrices; the Kronecker form has `n^2`
-/// unknowns): the stationary covariance of `x' = A x + B_f w(t) + B_r w(t - tau)`.
+/// `X` with `A X + X A^T + C = 0` by `solver`.
+pub(crate) fn lyapunov(
+    solver: &LyapunovSolver,
+    c: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, ModelError> {
+    solver
+        .solve(c)
+        .ok_or(ModelError::Unstable { detail: "the half car's Lyapunov equation is singular" })
+}
+
+/// The stationary covariance of `x' = A x + B_f w(t) + B_r w(t - tau)` for a system of any size
+/// (dynamic matrices; the three Lyapunov-type equations by Bartels-Stewart on one Schur form).
 pub(crate) fn delayed_covariance_dyn(
     a: &DMatrix<f64>,
     b_front: &DVector<f64>,
     b_rear: &DVector<f64>,
     tau: f64,
 ) -> Result<DMatrix<f64>, ModelError> {
-    let n = a.nrows();
-    if !a.complex_eigenvalues().iter().all(|l| l.re < 0.0 && l.re.is_finite()) {
-        return Err(ModelError::Unstable { detail: "the half car's closed loop is not stable" });
-    }
-    let eye = DMatrix::<f64>::identity(n, n);
-    let kron = eye.kronecker(a) + a.kronecker(&eye);
-    let lu = kron.lu();
-    let solve = |b1: &DVector<f64>, b2: &DVector<f64>| {
-        let q = b1 * b2.transpose();
-        let rhs = DVector::<f64>::from_iterator(n * n, q.iter().map(|x| -x));
-        lu.solve(&rhs)
-            .map(|s| DMatrix::<f64>::from_iterator(n, n, s.iter().copied()))
-            .ok_or(ModelError::Unstable { detail: "the half car's Lyapunov equation is singular" })
-    };
+    let solver = lyapunov_solver(a)?;
+    let solve = |b1: &DVector<f64>, b2: &DVector<f64>| lyapunov(&solver, &(b1 * b2.transpose()));
     let p_ff = solve(b_front, b_front)?;
     let p_rr = solve(b_rear, b_rear)?;
     let x = solve(b_front, b_rear)?;

@@ -4,7 +4,7 @@
 //! The system matrix and the output rows are linear in each coefficient `c_j`:
 //! `A = A_0 + sum_j c_j A_j`, `C_l = C_l0 + sum_j c_j C_lj`. Differentiating the three
 //! Lyapunov-type equations of [`super::half_car_covariance`] gives equations of the same form
-//! (the same factorisation) for `dP_ff`, `dP_rr`, `dX`:
+//! (the same Schur form) for `dP_ff`, `dP_rr`, `dX`:
 //!
 //! ```text
 //! A dP + dP A^T + (A_j P + P A_j^T) = 0,
@@ -15,9 +15,9 @@
 //! Then `dP = dP_ff + dP_rr + dE X + E dX + (dE X + E dX)^T` and
 //! `d sigma_l^2 = C_l dP C_l^T + 2 C_lj P C_l^T` (`docs/model.md` §14.3).
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix};
 
-use super::covariance::{HalfCarVariances, check_speed, stable};
+use super::covariance::{HalfCarVariances, check_speed, lyapunov, lyapunov_solver};
 use super::plant::{HALF_CAR_STATES, HalfCarPlant, Matrix10, Vector10};
 use super::vehicle::HalfCar;
 use crate::damping::Damping;
@@ -25,7 +25,6 @@ use crate::error::ModelError;
 use crate::road::Road;
 
 const N: usize = HALF_CAR_STATES;
-const N2: usize = N * N;
 
 /// The variances of every output and their derivatives with respect to
 /// `[c1_front, c2_front, c1_rear, c2_rear]` (`(SI unit)^2 / (Ns/m)`), in that order.
@@ -42,20 +41,16 @@ pub fn half_car_variance_gradients(
     let speed = check_speed(speed)?;
     let plant = HalfCarPlant::new(car, front, rear, road, speed);
     let a = &plant.a;
-    stable(a)?;
     let zero = HalfCarPlant::with_coefficients(car, [0.0; 4], road, speed);
     let unit = |j: usize| {
         let mut c = [0.0; 4];
         c[j] = 1.0;
         HalfCarPlant::with_coefficients(car, c, road, speed)
     };
-    let eye = Matrix10::identity();
-    let kron: SMatrix<f64, N2, N2> = eye.kronecker(a) + a.kronecker(&eye);
-    let lu = kron.lu();
-    let singular = ModelError::Unstable { detail: "the half car's Lyapunov equation is singular" };
+    let to_d = |m: &Matrix10| DMatrix::from_iterator(N, N, m.iter().copied());
+    let solver = lyapunov_solver(&to_d(a))?;
     let solve = |q: &Matrix10| {
-        let rhs = SVector::<f64, N2>::from_iterator(q.iter().map(|x| -x));
-        lu.solve(&rhs).map(|s| Matrix10::from_iterator(s.iter().copied())).ok_or(singular.clone())
+        lyapunov(&solver, &to_d(q)).map(|x| Matrix10::from_iterator(x.iter().copied()))
     };
     let outer = |b1: &Vector10, b2: &Vector10| b1 * b2.transpose();
     let p_ff = solve(&outer(&plant.b_front, &plant.b_front))?;

@@ -20,10 +20,12 @@
 //! ([`CarPlant::closed_loop`]). The first-order road `zr' = -a v zr + sqrt(2 a v) sigma w`, `w`
 //! white noise of unit intensity, appends `zr` as a fifth state ([`with_road_filter`]).
 
+mod bartels_stewart;
 mod export;
 mod lyapunov;
 mod plant;
 
+pub(crate) use bartels_stewart::LyapunovSolver;
 pub use export::{DenseMatrix, LinearSystem, RoadInput, state_space};
 pub use lyapunov::{lyapunov_covariance, lyapunov_variances};
 pub use plant::{

@@ -1,0 +1,156 @@
+//! Continuous Lyapunov-type equations `A X + X A^T + C = 0` by the Bartels-Stewart method
+//! (Bartels and Stewart, "Solution of the matrix equation AX + XB = C", Comm. ACM 15 (1972)
+//! 820-826): the real Schur form `A = Q T Q^T` once, then for each right-hand side
+//! `T Y + Y T^T = -Q^T C Q` by block back-substitution over the 1 x 1 and 2 x 2 diagonal blocks of
+//! `T`, and `X = Q Y Q^T`. `O(n^3)` per solve against the `O(n^6)` of the Kronecker form; `C` need
+//! not be symmetric (the delayed cross term's is not).
+
+use nalgebra::{DMatrix, Matrix4, Vector4};
+
+/// A Lyapunov solver for one stable matrix `A`.
+#[derive(Debug, Clone)]
+pub(crate) struct LyapunovSolver {
+    q: DMatrix<f64>,
+    t: DMatrix<f64>,
+    /// `(start, size)` of the diagonal blocks of `t`.
+    blocks: Vec<(usize, usize)>,
+}
+
+impl LyapunovSolver {
+    /// The Schur form of `a` (`None` if it does not converge or is not finite).
+    pub(crate) fn new(a: &DMatrix<f64>) -> Option<Self> {
+        let n = a.nrows();
+        let schur = nalgebra::Schur::try_new(a.clone(), f64::EPSILON, 100 * n.max(1))?;
+        let (q, t) = schur.unpack();
+        if !(q.iter().chain(t.iter()).all(|x| x.is_finite())) {
+            return None;
+        }
+        let mut blocks = Vec::with_capacity(n);
+        let mut k = 0;
+        while k < n {
+            let two = k + 1 < n && t[(k + 1, k)] != 0.0;
+            blocks.push((k, if two { 2 } else { 1 }));
+            k += if two { 2 } else { 1 };
+        }
+        Some(Self { q, t, blocks })
+    }
+
+    /// `true` if every eigenvalue of `A` has a negative real part (read off the diagonal blocks
+    /// of the Schur form: a 1 x 1 block is a real eigenvalue, a 2 x 2 one a complex pair with
+    /// real part half its trace).
+    pub(crate) fn is_stable(&self) -> bool {
+        self.blocks.iter().all(|&(k, size)| {
+            let re = if size == 1 {
+                self.t[(k, k)]
+            } else {
+                0.5 * (self.t[(k, k)] + self.t[(k + 1, k + 1)])
+            };
+            re < 0.0 && re.is_finite()
+        })
+    }
+
+    /// `X` with `A X + X A^T + C = 0` (`None` if a diagonal block system is singular: `A` and
+    /// `-A` share an eigenvalue).
+    pub(crate) fn solve(&self, c: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        let n = self.t.nrows();
+        let g = -(self.q.transpose() * c * &self.q);
+        let mut y = DMatrix::<f64>::zeros(n, n);
+        for &(i0, p) in self.blocks.iter().rev() {
+            for &(j0, q) in self.blocks.iter().rev() {
+                // R = G_ij - sum_{k > i} T_ik Y_kj - sum_{l > j} Y_il T_jl^T
+                let mut r = g.view((i0, j0), (p, q)).into_owned();
+                let after_i = i0 + p;
+                if after_i < n {
+                    let tik = self.t.view((i0, after_i), (p, n - after_i));
+                    let ykj = y.view((after_i, j0), (n - after_i, q));
+                    r -= tik * ykj;
+                }
+                let after_j = j0 + q;
+                if after_j < n {
+                    let yil = y.view((i0, after_j), (p, n - after_j));
+                    let tjl = self.t.view((j0, after_j), (q, n - after_j));
+                    r -= yil * tjl.transpose();
+                }
+                // T_ii Y + Y T_jj^T = R: (I_q (x) T_ii + T_jj (x) I_p) vec(Y) = vec(R)
+                let tii = self.t.view((i0, i0), (p, p));
+                let tjj = self.t.view((j0, j0), (q, q));
+                let m = p * q;
+                let mut k = Matrix4::<f64>::identity();
+                let mut rhs = Vector4::<f64>::zeros();
+                for col in 0..q {
+                    for row in 0..p {
+                        let e = col * p + row;
+                        rhs[e] = r[(row, col)];
+                        for col2 in 0..q {
+                            for row2 in 0..p {
+                                let f = col2 * p + row2;
+                                let mut v = 0.0;
+                                if col == col2 {
+                                    v += tii[(row, row2)];
+                                }
+                                if row == row2 {
+                                    v += tjj[(col, col2)];
+                                }
+                                k[(e, f)] = v;
+                            }
+                        }
+                    }
+                }
+                let sol = if m == 4 {
+                    k.lu().solve(&rhs)?
+                } else {
+                    let km = k.view((0, 0), (m, m)).into_owned();
+                    let rm = rhs.rows(0, m).into_owned();
+                    let s = km.lu().solve(&rm)?;
+                    let mut full = Vector4::zeros();
+                    full.rows_mut(0, m).copy_from(&s);
+                    full
+                };
+                for col in 0..q {
+                    for row in 0..p {
+                        y[(i0 + row, j0 + col)] = sol[col * p + row];
+                    }
+                }
+            }
+        }
+        let x = &self.q * y * self.q.transpose();
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against the Kronecker form on a random stable matrix with complex eigenvalues, for a
+    /// symmetric and a non-symmetric right-hand side.
+    #[test]
+    fn agrees_with_the_kronecker_form() {
+        let n = 7;
+        let mut s = 12345_u64;
+        let mut rnd = || {
+            s = s.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let mut a = DMatrix::from_fn(n, n, |_, _| rnd());
+        for i in 0..n {
+            a[(i, i)] -= 2.0;
+        }
+        let b1 = DMatrix::from_fn(n, 1, |_, _| rnd());
+        let b2 = DMatrix::from_fn(n, 1, |_, _| rnd());
+        let solver = LyapunovSolver::new(&a).unwrap();
+        assert!(solver.is_stable() && !LyapunovSolver::new(&(-&a)).unwrap().is_stable());
+        assert!(solver.blocks.iter().any(|b| b.1 == 2), "the test needs a 2 x 2 block");
+        let eye = DMatrix::<f64>::identity(n, n);
+        let kron = eye.kronecker(&a) + a.kronecker(&eye);
+        for c in [&b1 * b1.transpose(), &b1 * b2.transpose()] {
+            let x = solver.solve(&c).unwrap();
+            let rhs = DMatrix::from_iterator(n * n, 1, c.iter().map(|v| -v));
+            let k = kron.clone().lu().solve(&rhs).unwrap();
+            let xk = DMatrix::from_iterator(n, n, k.iter().copied());
+            assert!((&x - &xk).norm() < 1e-12 * xk.norm(), "{}", (&x - &xk).norm());
+            let residual = &a * &x + &x * a.transpose() + &c;
+            assert!(residual.norm() < 1e-12 * c.norm());
+        }
+    }
+}
