@@ -9,6 +9,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use semiactive::quartercar::comfort::{
     Weighting, weighted_accel_variance, weighted_accel_variance_gradient,
 };
+use semiactive::quartercar::full_car::{FullCar, TrackCoherence, full_car_variances};
 use semiactive::quartercar::half_car::{
     HalfCar, half_car_band_variances, half_car_variance_gradients, half_car_variances,
     half_car_weighted_seat_variance,
@@ -140,6 +141,20 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             half_car_weighted_seat_variance(&half, front, rear, &road, black_box(speed), wk)
                 .unwrap()
+        })
+    });
+    let full = FullCar::from_half_car(&half, 450.0, 1.5, 1.48, 0.35).unwrap();
+    let corners = [front, front, rear, rear];
+    g.bench_function("full car, 12 full-band variances (independent wheel paths, delay)", |b| {
+        b.iter(|| {
+            full_car_variances(
+                &full,
+                &corners,
+                &road,
+                TrackCoherence::Independent,
+                black_box(speed),
+            )
+            .unwrap()
         })
     });
     g.bench_function("half car, 11 full-band variances with gradients", |b| {

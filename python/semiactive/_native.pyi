@@ -18,6 +18,7 @@ __all__ = [
     "DampingSchedule",
     "DampingSettings",
     "FrequencyError",
+    "FullCar",
     "GRAVITY",
     "HalfCar",
     "IndexOutOfRangeError",
@@ -38,6 +39,7 @@ __all__ = [
     "check_band",
     "comfort_class",
     "frequency_response",
+    "full_car_variances",
     "half_car_frequency_response",
     "half_car_variances",
     "half_car_variances_grad",
@@ -248,6 +250,25 @@ class HalfCar:
     @property
     def dynamic_index(self) -> float: ...
 
+@final
+class FullCar:
+    @staticmethod
+    def from_half_car(
+        half: HalfCar,
+        ix: float = 450.0,
+        track_front: float = 1.5,
+        track_rear: float = 1.5,
+        seat_y: float = 0.35,
+    ) -> FullCar: ...
+    def to_dict(self) -> Dict[str, float]: ...
+
+def full_car_variances(
+    car: FullCar,
+    road: Road,
+    speed: float,
+    dampers: Tuple[Tuple[float, float], Tuple[float, float], Tuple[float, float], Tuple[float, float]],
+    tracks: str = "independent",
+) -> Dict[str, Any]: ...
 def half_car_variances(
     car: HalfCar,
     road: Road,

@@ -11,6 +11,7 @@ mod damping;
 mod errors;
 mod fmu;
 mod frequency_response;
+mod full_car;
 mod half_car;
 mod interrupt;
 mod minimize;
@@ -52,6 +53,8 @@ mod _native {
     use crate::fmu::export_fmu;
     #[pymodule_export]
     use crate::frequency_response::frequency_response;
+    #[pymodule_export]
+    use crate::full_car::{PyFullCar, full_car_variances};
     #[pymodule_export]
     use crate::half_car::{
         PyHalfCar, half_car_frequency_response, half_car_variances, half_car_variances_grad,

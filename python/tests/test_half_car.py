@@ -98,3 +98,20 @@ def test_weighted_seat_acceleration() -> None:
     assert 0.2 * raw < v < raw  # Wk passes about half of a body's acceleration
     with pytest.raises(sa.UnknownNameError, match="weighting"):
         sa.half_car_weighted_seat_variance(over_front, sa.Road.concrete(), 20.0, (900.0, 2500.0), (1.0, 0.0), "Wz")
+
+
+def test_full_car_reduces_to_the_half_car_on_identical_tracks() -> None:
+    half = sa.HalfCar()
+    full = sa.FullCar.from_half_car(half, ix=450.0, track_front=1.5, track_rear=1.48)
+    d = ((800.0, 2500.0), (800.0, 2500.0), (1100.0, 1200.0), (1100.0, 1200.0))
+    v = sa.full_car_variances(full, sa.Road.asphalt(), 20.0, d, tracks="identical")
+    h = sa.half_car_variances(half, sa.Road.asphalt(), 20.0, d[0], d[2])
+    assert v["heave_accel"] == pytest.approx(h["heave_accel"], rel=1e-9)
+    assert v["rattle"][1] == pytest.approx(h["front_rattle"], rel=1e-9)
+    assert v["roll_accel"] < 1e-20 * v["heave_accel"]
+    ind = sa.full_car_variances(full, sa.Road.asphalt(), 20.0, d)
+    assert ind["heave_accel"] == pytest.approx(0.5 * h["heave_accel"], rel=1e-9) and ind["roll_accel"] > 0
+    with pytest.raises(sa.ParameterError, match="tracks"):
+        sa.full_car_variances(full, sa.Road.asphalt(), 20.0, d, tracks="correlated")
+    with pytest.raises(sa.DampingError, match="rear_left"):
+        sa.full_car_variances(full, sa.Road.asphalt(), 20.0, (d[0], d[1], (-1.0, 0.0), d[3]))

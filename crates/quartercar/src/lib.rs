@@ -24,6 +24,7 @@ mod damping;
 mod double_double;
 mod error;
 mod frequency_response;
+pub mod full_car;
 pub mod half_car;
 pub mod integral;
 mod output;

@@ -1,0 +1,11 @@
+//! The full car: body heave, pitch and roll on four corners, a modified skyhook damper at each
+//! corner, the left and right wheel paths as a common and a difference profile, and the rear
+//! wheels on the front wheels' paths delayed by the wheelbase over the speed (`docs/model.md`
+//! §15).
+
+mod model;
+
+pub use model::{
+    Corner, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence, full_car_variances,
+    system,
+};

@@ -1,0 +1,150 @@
+//! The full car's exact variances: a left-right symmetric car on identical wheel paths is two
+//! copies of its half car (no roll; 1e-9); on independent paths its heave and pitch are the half
+//! car's on the common profile (half the variance) and it rolls; Monte Carlo within 3 %.
+
+use nalgebra::DVector;
+use semiactive_quartercar::full_car::{FullCar, TrackCoherence, full_car_variances, system};
+use semiactive_quartercar::half_car::{HalfCar, HalfCarOutput, half_car_variances};
+use semiactive_quartercar::{Damping, ModelError, Road};
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+fn cars() -> (HalfCar, FullCar, [Damping; 4], Damping, Damping) {
+    let half = HalfCar::paper_axles();
+    let full = FullCar::from_half_car(&half, 450.0, 1.5, 1.48, 0.35).unwrap();
+    let (df, dr) = (Damping::new(800.0, 2500.0).unwrap(), Damping::new(1100.0, 1200.0).unwrap());
+    (half, full, [df, df, dr, dr], df, dr)
+}
+
+#[test]
+fn identical_paths_reduce_to_the_half_car() {
+    let (half, full, dampers, df, dr) = cars();
+    for (road, speed) in [(Road::asphalt(), 20.0), (Road::rough(), 10.0)] {
+        let v =
+            full_car_variances(&full, &dampers, &road, TrackCoherence::Identical, speed).unwrap();
+        let h = half_car_variances(&half, df, dr, &road, speed).unwrap();
+        let pairs = [
+            (v.heave_accel, h.get(HalfCarOutput::HeaveAccel)),
+            (v.pitch_accel, h.get(HalfCarOutput::PitchAccel)),
+            (v.seat_accel, h.get(HalfCarOutput::SeatAccel)),
+            (v.rattle[0], h.get(HalfCarOutput::FrontRattle)),
+            (v.rattle[1], h.get(HalfCarOutput::FrontRattle)),
+            (v.rattle[2], h.get(HalfCarOutput::RearRattle)),
+            (v.dynamic_load[1], h.get(HalfCarOutput::FrontDynamicLoad)),
+            (v.dynamic_load[3], h.get(HalfCarOutput::RearDynamicLoad)),
+        ];
+        for (i, (a, b)) in pairs.iter().enumerate() {
+            assert!(rel(*a, *b) < 1e-9, "{road:?} {speed} #{i}: {a} vs {b}");
+        }
+        assert!(v.roll_accel < 1e-20 * v.heave_accel, "no roll: {}", v.roll_accel);
+    }
+}
+
+#[test]
+fn independent_paths_halve_heave_and_pitch_and_excite_roll() {
+    let (half, full, dampers, df, dr) = cars();
+    let (road, speed) = (Road::concrete(), 20.0);
+    let v = full_car_variances(&full, &dampers, &road, TrackCoherence::Independent, speed).unwrap();
+    let h = half_car_variances(&half, df, dr, &road, speed).unwrap();
+    assert!(rel(v.heave_accel, 0.5 * h.get(HalfCarOutput::HeaveAccel)) < 1e-9);
+    assert!(rel(v.pitch_accel, 0.5 * h.get(HalfCarOutput::PitchAccel)) < 1e-9);
+    assert!(v.roll_accel > 0.1 * v.pitch_accel, "{} {}", v.roll_accel, v.pitch_accel);
+    // left and right corners alike by symmetry
+    assert!(
+        rel(v.rattle[0], v.rattle[1]) < 1e-9 && rel(v.dynamic_load[2], v.dynamic_load[3]) < 1e-9
+    );
+    let e = full_car_variances(&full, &dampers, &road, TrackCoherence::Independent, -1.0);
+    assert!(matches!(e, Err(ModelError::NonPositiveParameter { field: "speed", .. })));
+}
+
+/// A long run on generated paths (common and difference profiles exact first-order processes at
+/// `dt`, the rear axle's the same samples `tau / dt` steps later), RK4 with the roads linear
+/// between samples.
+#[test]
+fn monte_carlo_agrees_within_3_percent() {
+    let (_, full, dampers, ..) = cars();
+    let (road, speed) = (Road::concrete(), 20.0);
+    let coherence = TrackCoherence::Independent;
+    let exact = full_car_variances(&full, &dampers, &road, coherence, speed).unwrap();
+    let s = system(&full, &dampers, coherence, &road, speed);
+    let dt = 1e-3;
+    let lag = (s.delay / dt).round() as usize;
+    assert!((lag as f64 * dt - s.delay).abs() < 1e-12);
+    let a14 = s.a.view((0, 0), (14, 14)).into_owned();
+    let b14 = s.a.view((0, 14), (14, 4)).into_owned();
+    let alpha = road.a() * speed;
+    let phi = (-alpha * dt).exp();
+    let sd = road.sigma() / 2f64.sqrt();
+    let kick = sd * (1.0 - phi * phi).sqrt();
+    let mut st = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut uniform = move || {
+        st ^= st << 13;
+        st ^= st >> 7;
+        st ^= st << 17;
+        ((st >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let mut gauss = move || {
+        let (u, v) = (uniform(), uniform());
+        (-2.0 * u.ln()).sqrt() * (2.0 * core::f64::consts::PI * v).cos()
+    };
+    let steps = 1_500_000;
+    let n = steps + lag + 2;
+    let (mut c, mut d) = (vec![0.0; n], vec![0.0; n]);
+    c[0] = sd * gauss();
+    d[0] = sd * gauss();
+    for k in 1..n {
+        c[k] = phi * c[k - 1] + kick * gauss();
+        d[k] = phi * d[k - 1] + kick * gauss();
+    }
+    // front at step k: sample k + lag; rear: sample k; road states [c_f, d_f, c_r, d_r]
+    let input = |k: usize, frac: f64| {
+        let at = |v: &[f64], i: usize| v[i] + frac * (v[i + 1] - v[i]);
+        DVector::from_vec(vec![at(&c, k + lag), at(&d, k + lag), at(&c, k), at(&d, k)])
+    };
+    let mut x = DVector::<f64>::zeros(14);
+    let warm = 20_000;
+    let mut sums = vec![0.0; s.rows.len()];
+    let mut count = 0usize;
+    let f = |x: &DVector<f64>, u: &DVector<f64>| &a14 * x + &b14 * u;
+    for k in 0..steps {
+        let (u0, uh, u1) = (input(k, 0.0), input(k, 0.5), input(k, 1.0));
+        let k1 = f(&x, &u0);
+        let k2 = f(&(&x + &k1 * (0.5 * dt)), &uh);
+        let k3 = f(&(&x + &k2 * (0.5 * dt)), &uh);
+        let k4 = f(&(&x + &k3 * dt), &u1);
+        x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        if k >= warm {
+            let u = input(k + 1, 0.0);
+            let full_state = DVector::from_iterator(18, x.iter().chain(u.iter()).copied());
+            for (i, r) in s.rows.iter().enumerate() {
+                let y = r.dot(&full_state);
+                sums[i] += y * y;
+            }
+            count += 1;
+        }
+    }
+    let exact_all = [
+        exact.heave_accel,
+        exact.pitch_accel,
+        exact.roll_accel,
+        exact.seat_accel,
+        exact.rattle[0],
+        exact.rattle[1],
+        exact.rattle[2],
+        exact.rattle[3],
+        exact.dynamic_load[0],
+        exact.dynamic_load[1],
+        exact.dynamic_load[2],
+        exact.dynamic_load[3],
+    ];
+    for (i, e) in exact_all.iter().enumerate() {
+        let mc = sums[i] / count as f64;
+        assert!(
+            rel(mc, *e) < 0.03,
+            "output {i}: Monte Carlo {mc} vs exact {e} ({:.1} %)",
+            100.0 * rel(mc, *e)
+        );
+    }
+}

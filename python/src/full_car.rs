@@ -1,0 +1,115 @@
+//! `semiactive.FullCar` and its exact variances (`semiactive_quartercar::full_car`).
+
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use semiactive_quartercar::full_car::{
+    FullCar, TrackCoherence, full_car_variances as rust_variances,
+};
+use semiactive_quartercar::{Damping, ModelError, Road};
+
+use crate::errors::{DampingError, ParameterError, model_error};
+use crate::half_car::PyHalfCar;
+use crate::road::PyRoad;
+
+/// A full car (heave, pitch, roll on four corners), left-right symmetric axles, built from a
+/// half car on each side: FullCar.from_half_car(half, ix, track_front=1.5, track_rear=1.5,
+/// seat_y=0.35). Immutable and comparable.
+#[pyclass(name = "FullCar", module = "semiactive._native", frozen, eq)]
+#[derive(Clone, Copy, PartialEq)]
+pub struct PyFullCar {
+    /// The validated Rust vehicle.
+    pub inner: FullCar,
+}
+
+#[pymethods]
+impl PyFullCar {
+    /// Two copies of `half` side by side: twice its masses and pitch inertia, roll inertia `ix`
+    /// [kg m^2], tracks [m], the seat `seat_y` [m] left of the centre line.
+    #[staticmethod]
+    #[pyo3(signature = (half, ix=450.0, track_front=1.5, track_rear=1.5, seat_y=0.35))]
+    fn from_half_car(
+        half: PyRef<'_, PyHalfCar>,
+        ix: f64,
+        track_front: f64,
+        track_rear: f64,
+        seat_y: f64,
+    ) -> PyResult<Self> {
+        FullCar::from_half_car(&half.inner, ix, track_front, track_rear, seat_y)
+            .map(|inner| Self { inner })
+            .map_err(model_error)
+    }
+
+    /// The parameters as a dict.
+    #[allow(clippy::wrong_self_convention)] // a pyclass method cannot take `self` by value
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let f = self.inner.fields();
+        let d = PyDict::new(py);
+        for (k, v) in [
+            ("ms", f.ms),
+            ("ix", f.ix),
+            ("iy", f.iy),
+            ("a", f.a),
+            ("b", f.b),
+            ("track_front", f.track_front),
+            ("track_rear", f.track_rear),
+            ("mu_front", f.mu_front),
+            ("mu_rear", f.mu_rear),
+            ("k_front", f.k_front),
+            ("k_rear", f.k_rear),
+            ("kt_front", f.kt_front),
+            ("kt_rear", f.kt_rear),
+            ("seat_x", f.seat_x),
+            ("seat_y", f.seat_y),
+        ] {
+            d.set_item(k, v)?;
+        }
+        Ok(d)
+    }
+}
+
+/// The exact full-band variances of the full car (dict: heave_accel, pitch_accel, roll_accel,
+/// seat_accel, and rattle / dynamic_load as 4-tuples front-left, front-right, rear-left,
+/// rear-right) with the corner dampers `dampers` = four (c1, c2) [Ns/m] in that order, on `road`
+/// at `speed` [m/s]; `tracks`: "identical" (the same profile under both wheels of an axle) or
+/// "independent" (independent paths, each of the road's spectrum); the rear wheels on the front
+/// ones' paths delayed by the wheelbase over the speed (`docs/model.md` §15).
+///
+/// Raises ParameterError (speed, tracks), DampingError (naming the corner), SemiactiveError for an
+/// unstable car.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, dampers, tracks="independent"))]
+pub fn full_car_variances<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyFullCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    dampers: [(f64, f64); 4],
+    tracks: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let coherence = match tracks {
+        "identical" => TrackCoherence::Identical,
+        "independent" => TrackCoherence::Independent,
+        other => {
+            return Err(ParameterError::new_err(format!(
+                "tracks must be \"identical\" or \"independent\", got {other:?}"
+            )));
+        }
+    };
+    let names = ["front_left", "front_right", "rear_left", "rear_right"];
+    let mut ds = [Damping::passive(1.0).map_err(model_error)?; 4];
+    for ((slot, (c1, c2)), name) in ds.iter_mut().zip(dampers).zip(names) {
+        *slot = Damping::new(c1, c2)
+            .map_err(|e: ModelError| DampingError::new_err(format!("dampers[{name}]: {e}")))?;
+    }
+    let (car, road): (FullCar, Road) = (car.inner, road.inner);
+    let v =
+        py.detach(|| rust_variances(&car, &ds, &road, coherence, speed)).map_err(model_error)?;
+    let d = PyDict::new(py);
+    d.set_item("heave_accel", v.heave_accel)?;
+    d.set_item("pitch_accel", v.pitch_accel)?;
+    d.set_item("roll_accel", v.roll_accel)?;
+    d.set_item("seat_accel", v.seat_accel)?;
+    d.set_item("rattle", v.rattle)?;
+    d.set_item("dynamic_load", v.dynamic_load)?;
+    Ok(d)
+}
