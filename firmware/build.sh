@@ -67,7 +67,7 @@ fi
 # The controller's configuration and state live on the stack of the reset handler: its frame
 if command -v llvm-objdump >/dev/null 2>&1; then
     frame=$({ llvm-objdump -d --no-show-raw-insn "$elf" || true; } | awk '/<Reset>:/ { f = 1 } f && /sub(\.w)?[ \t]+sp, (sp, )?#/ { gsub("#", "", $NF); total += $NF; n++ } n >= 2 { print total; exit }')
-    echo "firmware: reset handler stack frame ${frame:-?} bytes (Settings + Config + State + locals)"
+    echo "firmware: reset handler stack frame ${frame:-?} bytes (Settings + Config + four corner States + locals)"
 fi
 # and the types' sizes:
 (cd "$root" && cargo test -q -p semiactive-controller --test footprint -- --nocapture 2>/dev/null | grep '^size_of') || true
