@@ -46,6 +46,7 @@ __all__ = [
     "half_car_weighted_seat_variance",
     "loss_chain_run",
     "optimize_band",
+    "optimize_half_car_axles",
     "optimize_schedule",
     "output_unit",
     "paper_policy",
@@ -292,6 +293,14 @@ def half_car_weighted_seat_variance(
     rear: Tuple[float, float],
     weighting: str = "Wk",
 ) -> float: ...
+def optimize_half_car_axles(
+    car: HalfCar,
+    road: Road,
+    speed: float,
+    c_max: float = 7538.0,
+    c1_min: float = 100.0,
+    rattle_space: float = 0.091,
+) -> Dict[str, Any]: ...
 def half_car_variances_grad(
     car: HalfCar, road: Road, speed: float, front: Tuple[float, float], rear: Tuple[float, float]
 ) -> Dict[str, Tuple[float, Tuple[float, float, float, float]]]: ...

@@ -266,3 +266,48 @@ pub fn half_car_weighted_seat_variance(
     let (car, road) = (car.inner, road.inner);
     py.detach(|| rust_weighted(&car, f, r, &road, speed, w)).map_err(model_error)
 }
+
+/// The per-axle damping of the half car on one road and speed (full band): the four coefficients
+/// minimising the seat acceleration's variance under the paper's constraints at each axle
+/// (3 RMS travel <= rattle_space, 3 RMS dynamic load <= 1), by the SQP with the exact gradients.
+/// Returns a dict: front, rear = (c1, c2) [Ns/m], seat_accel_variance, status (the SQP's: "Converged", "Infeasible", ...),
+/// constraints (the four g >= 0: travel front, rear; load front, rear).
+///
+/// Raises ParameterError (speed, c_max, c1_min, rattle_space).
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, c_max=7538.0, c1_min=100.0, rattle_space=0.091))]
+pub fn optimize_half_car_axles<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyHalfCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    c_max: f64,
+    c1_min: f64,
+    rattle_space: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    use semiactive_design::half_car_design::{
+        HalfCarDesignSettings, optimize_half_car_axles as run,
+    };
+    for (name, v) in [("c_max", c_max), ("rattle_space", rattle_space)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(crate::errors::ParameterError::new_err(format!(
+                "{name} must be positive and finite, got {v}"
+            )));
+        }
+    }
+    if !(c1_min.is_finite() && c1_min > 0.0 && c1_min < c_max) {
+        return Err(crate::errors::ParameterError::new_err(format!(
+            "c1_min must be positive, finite and below c_max, got {c1_min}"
+        )));
+    }
+    let settings = HalfCarDesignSettings { c_max, c1_min, rattle_space };
+    let (car, road) = (car.inner, road.inner);
+    let d = py.detach(|| run(&car, &road, speed, settings)).map_err(model_error)?;
+    let out = PyDict::new(py);
+    out.set_item("front", d.front)?;
+    out.set_item("rear", d.rear)?;
+    out.set_item("seat_accel_variance", d.seat_accel_variance)?;
+    out.set_item("status", format!("{:?}", d.status))?;
+    out.set_item("constraints", d.constraints)?;
+    Ok(out)
+}

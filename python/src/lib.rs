@@ -58,7 +58,7 @@ mod _native {
     #[pymodule_export]
     use crate::half_car::{
         PyHalfCar, half_car_frequency_response, half_car_variances, half_car_variances_grad,
-        half_car_weighted_seat_variance,
+        half_car_weighted_seat_variance, optimize_half_car_axles,
     };
     #[pymodule_export]
     use crate::minimize::sqp_minimize;

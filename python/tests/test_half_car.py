@@ -115,3 +115,12 @@ def test_full_car_reduces_to_the_half_car_on_identical_tracks() -> None:
         sa.full_car_variances(full, sa.Road.asphalt(), 20.0, d, tracks="correlated")
     with pytest.raises(sa.DampingError, match="rear_left"):
         sa.full_car_variances(full, sa.Road.asphalt(), 20.0, (d[0], d[1], (-1.0, 0.0), d[3]))
+
+
+def test_per_axle_design() -> None:
+    d = sa.optimize_half_car_axles(sa.HalfCar(), sa.Road.rough(), 15.0)
+    assert d["status"] == "Converged" and all(g >= -1e-6 for g in d["constraints"])
+    shared = sa.half_car_variances(sa.HalfCar(), sa.Road.rough(), 15.0, (1500.0, 0.0), (1500.0, 0.0))
+    assert d["seat_accel_variance"] < shared["seat_accel"]
+    with pytest.raises(sa.ParameterError, match="c1_min"):
+        sa.optimize_half_car_axles(sa.HalfCar(), sa.Road.rough(), 15.0, c1_min=9000.0)
