@@ -42,25 +42,8 @@ impl PyFullCar {
     /// The parameters as a dict.
     #[allow(clippy::wrong_self_convention)] // a pyclass method cannot take `self` by value
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let f = self.inner.fields();
         let d = PyDict::new(py);
-        for (k, v) in [
-            ("ms", f.ms),
-            ("ix", f.ix),
-            ("iy", f.iy),
-            ("a", f.a),
-            ("b", f.b),
-            ("track_front", f.track_front),
-            ("track_rear", f.track_rear),
-            ("mu_front", f.mu_front),
-            ("mu_rear", f.mu_rear),
-            ("k_front", f.k_front),
-            ("k_rear", f.k_rear),
-            ("kt_front", f.kt_front),
-            ("kt_rear", f.kt_rear),
-            ("seat_x", f.seat_x),
-            ("seat_y", f.seat_y),
-        ] {
+        for (k, v) in self.inner.fields().named() {
             d.set_item(k, v)?;
         }
         Ok(d)

@@ -124,3 +124,11 @@ def test_per_axle_design() -> None:
     assert d["seat_accel_variance"] < shared["seat_accel"]
     with pytest.raises(sa.ParameterError, match="c1_min"):
         sa.optimize_half_car_axles(sa.HalfCar(), sa.Road.rough(), 15.0, c1_min=9000.0)
+
+
+def test_full_car_parameters() -> None:
+    full = sa.FullCar.from_half_car(sa.HalfCar(), ix=500.0, seat_y=0.3)
+    d = full.to_dict()
+    assert d["ms"] == pytest.approx(2 * sa.HalfCar().to_dict()["ms"]) and d["ix"] == 500.0
+    with pytest.raises(sa.ParameterError, match="seat_y"):
+        sa.FullCar.from_half_car(sa.HalfCar(), seat_y=5.0)

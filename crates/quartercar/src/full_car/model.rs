@@ -91,6 +91,29 @@ pub struct FullCarFields {
     pub seat_y: f64,
 }
 
+impl FullCarFields {
+    /// `(name, value)` of every parameter, in declaration order (the seat's position last).
+    pub const fn named(&self) -> [(&'static str, f64); 15] {
+        [
+            ("ms", self.ms),
+            ("ix", self.ix),
+            ("iy", self.iy),
+            ("a", self.a),
+            ("b", self.b),
+            ("track_front", self.track_front),
+            ("track_rear", self.track_rear),
+            ("mu_front", self.mu_front),
+            ("mu_rear", self.mu_rear),
+            ("k_front", self.k_front),
+            ("k_rear", self.k_rear),
+            ("kt_front", self.kt_front),
+            ("kt_rear", self.kt_rear),
+            ("seat_x", self.seat_x),
+            ("seat_y", self.seat_y),
+        ]
+    }
+}
+
 /// A validated full car.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FullCar {
@@ -104,21 +127,8 @@ impl FullCar {
     /// [`ModelError::NonPositiveParameter`] naming the first parameter that is not positive and
     /// finite, or `seat_x` / `seat_y` outside the wheelbase / the track.
     pub fn new(f: FullCarFields) -> Result<Self, ModelError> {
-        for (field, value) in [
-            ("ms", f.ms),
-            ("ix", f.ix),
-            ("iy", f.iy),
-            ("a", f.a),
-            ("b", f.b),
-            ("track_front", f.track_front),
-            ("track_rear", f.track_rear),
-            ("mu_front", f.mu_front),
-            ("mu_rear", f.mu_rear),
-            ("k_front", f.k_front),
-            ("k_rear", f.k_rear),
-            ("kt_front", f.kt_front),
-            ("kt_rear", f.kt_rear),
-        ] {
+        // every parameter but the seat's position must be positive
+        for (field, value) in f.named().into_iter().take(13) {
             if !(value.is_finite() && value > 0.0) {
                 return Err(ModelError::NonPositiveParameter { field, value });
             }
