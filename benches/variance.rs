@@ -9,7 +9,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use semiactive::quartercar::comfort::{
     Weighting, weighted_accel_variance, weighted_accel_variance_gradient,
 };
-use semiactive::quartercar::full_car::{FullCar, TrackCoherence, full_car_variances};
+use semiactive::quartercar::full_car::{
+    FullCar, TrackCoherence, full_car_variance_gradients, full_car_variances,
+};
 use semiactive::quartercar::half_car::{
     HalfCar, half_car_band_variances, half_car_variance_gradients, half_car_variances,
     half_car_weighted_seat_variance,
@@ -148,6 +150,18 @@ fn benches(c: &mut Criterion) {
     g.bench_function("full car, 12 full-band variances (independent wheel paths, delay)", |b| {
         b.iter(|| {
             full_car_variances(
+                &full,
+                &corners,
+                &road,
+                TrackCoherence::Independent,
+                black_box(speed),
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("full car, 12 full-band variances with the 8 gradients", |b| {
+        b.iter(|| {
+            full_car_variance_gradients(
                 &full,
                 &corners,
                 &road,

@@ -148,3 +148,44 @@ fn monte_carlo_agrees_within_3_percent() {
         );
     }
 }
+
+#[test]
+fn gradients_match_central_differences() {
+    use semiactive_quartercar::full_car::full_car_variance_gradients;
+    let (_, full, ..) = cars();
+    let c = [800.0, 2500.0, 700.0, 2300.0, 1100.0, 1200.0, 1000.0, 1300.0];
+    let dampers =
+        |c: &[f64; 8]| [0, 1, 2, 3].map(|k| Damping::new(c[2 * k], c[2 * k + 1]).unwrap());
+    let (road, speed, coh) = (Road::concrete(), 20.0, TrackCoherence::Independent);
+    let (values, grads) =
+        full_car_variance_gradients(&full, &dampers(&c), &road, coh, speed).unwrap();
+    let plain = full_car_variances(&full, &dampers(&c), &road, coh, speed).unwrap();
+    let flat = |v: &semiactive_quartercar::full_car::FullCarVariances| {
+        let mut out = vec![v.heave_accel, v.pitch_accel, v.roll_accel, v.seat_accel];
+        out.extend(v.rattle);
+        out.extend(v.dynamic_load);
+        out
+    };
+    for (a, b) in flat(&values).iter().zip(flat(&plain)) {
+        assert!(rel(*a, b) < 1e-12);
+    }
+    for j in 0..8 {
+        let h = 1e-4 * c[j];
+        let (mut up, mut down) = (c, c);
+        up[j] += h;
+        down[j] -= h;
+        let vu = flat(&full_car_variances(&full, &dampers(&up), &road, coh, speed).unwrap());
+        let vd = flat(&full_car_variances(&full, &dampers(&down), &road, coh, speed).unwrap());
+        let g = flat(&grads[j]);
+        let v = flat(&values);
+        for i in 0..g.len() {
+            let fd = (vu[i] - vd[i]) / (2.0 * h);
+            let scale = v[i] / c[j];
+            assert!(
+                (g[i] - fd).abs() < 1e-6 * scale.max(fd.abs()),
+                "d output {i} / d c{j}: {} vs {fd}",
+                g[i]
+            );
+        }
+    }
+}

@@ -6,6 +6,6 @@
 mod model;
 
 pub use model::{
-    Corner, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence, full_car_variances,
-    system,
+    Corner, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence,
+    full_car_variance_gradients, full_car_variances, system,
 };

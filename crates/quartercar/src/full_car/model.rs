@@ -247,6 +247,18 @@ pub fn system(
     road: &Road,
     speed: f64,
 ) -> System {
+    system_raw(car, dampers.map(|d| (d.c1(), d.c2())), coherence, road, speed)
+}
+
+/// [`system`] with the corners' `(c1, c2)` unchecked (the system is linear in them: the
+/// gradients use unit and zero coefficients).
+fn system_raw(
+    car: &FullCar,
+    dampers: [(f64, f64); 4],
+    coherence: TrackCoherence,
+    road: &Road,
+    speed: f64,
+) -> System {
     let f = &car.f;
     let mut a = DMatrix::<f64>::zeros(STATES, STATES);
     for i in 0..7 {
@@ -260,10 +272,10 @@ pub fn system(
         let body = [(0, 1.0), (1, x), (2, y)];
         for (s, lever) in body {
             g[s] += kk * lever;
-            g[s + 7] += (d.c1() + d.c2()) * lever;
+            g[s + 7] += (d.0 + d.1) * lever;
         }
         g[3 + k] -= kk;
-        g[10 + k] -= d.c1();
+        g[10 + k] -= d.0;
         g
     };
     let forces: Vec<DVector<f64>> =
@@ -394,4 +406,101 @@ pub fn full_car_variances(
         rattle: [v[4], v[5], v[6], v[7]],
         dynamic_load: [v[8], v[9], v[10], v[11]],
     })
+}
+
+impl FullCarVariances {
+    fn from_slice(v: &[f64]) -> Self {
+        Self {
+            heave_accel: v[0],
+            pitch_accel: v[1],
+            roll_accel: v[2],
+            seat_accel: v[3],
+            rattle: [v[4], v[5], v[6], v[7]],
+            dynamic_load: [v[8], v[9], v[10], v[11]],
+        }
+    }
+}
+
+/// The variances of [`full_car_variances`] and their exact derivatives with respect to the eight
+/// coefficients `(c1, c2)` of the corners in [`Corner::ALL`] order (`[c1_fl, c2_fl, c1_fr, ...]`),
+/// each as a [`FullCarVariances`] of derivatives: the half car's method (`docs/model.md` §14.3)
+/// for each of the two noise sources.
+///
+/// # Errors
+/// As [`full_car_variances`].
+pub fn full_car_variance_gradients(
+    car: &FullCar,
+    dampers: &[Damping; 4],
+    road: &Road,
+    coherence: TrackCoherence,
+    speed: f64,
+) -> Result<(FullCarVariances, [FullCarVariances; 8]), ModelError> {
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(ModelError::NonPositiveParameter { field: "speed", value: speed });
+    }
+    let coeffs = dampers.map(|d| (d.c1(), d.c2()));
+    let s = system_raw(car, coeffs, coherence, road, speed);
+    let zero = system_raw(car, [(0.0, 0.0); 4], coherence, road, speed);
+    let solver = LyapunovSolver::new(&s.a)
+        .filter(LyapunovSolver::is_stable)
+        .ok_or(ModelError::Unstable { detail: "the full car's closed loop is not stable" })?;
+    let singular =
+        || ModelError::Unstable { detail: "the full car's Lyapunov equation is singular" };
+    let tau = s.delay;
+    let e = (&s.a * tau).exp();
+    // per source: P_ff, P_rr, X
+    let mut parts = Vec::with_capacity(s.sources.len());
+    let mut p = DMatrix::<f64>::zeros(STATES, STATES);
+    for (bf, br) in &s.sources {
+        let p_ff = solver.solve(&(bf * bf.transpose())).ok_or_else(singular)?;
+        let p_rr = solver.solve(&(br * br.transpose())).ok_or_else(singular)?;
+        let x = solver.solve(&(bf * br.transpose())).ok_or_else(singular)?;
+        let cross = &e * &x;
+        p += &p_ff + &p_rr + &cross + cross.transpose();
+        parts.push((p_ff, p_rr, x));
+    }
+    let p = (&p + p.transpose()) * 0.5;
+    let values: Vec<f64> = s.rows.iter().map(|r| (r.transpose() * &p * r)[(0, 0)]).collect();
+    let mut grads = Vec::with_capacity(8);
+    for j in 0..8 {
+        let mut unit = [(0.0, 0.0); 4];
+        if j % 2 == 0 {
+            unit[j / 2].0 = 1.0;
+        } else {
+            unit[j / 2].1 = 1.0;
+        }
+        let dir = system_raw(car, unit, coherence, road, speed);
+        let aj = &dir.a - &zero.a;
+        let mut block = DMatrix::<f64>::zeros(2 * STATES, 2 * STATES);
+        block.view_mut((0, 0), (STATES, STATES)).copy_from(&(&s.a * tau));
+        block.view_mut((STATES, STATES), (STATES, STATES)).copy_from(&(&s.a * tau));
+        block.view_mut((0, STATES), (STATES, STATES)).copy_from(&(&aj * tau));
+        let d_e = block.exp().view((0, STATES), (STATES, STATES)).into_owned();
+        let mut dp = DMatrix::<f64>::zeros(STATES, STATES);
+        for (p_ff, p_rr, x) in &parts {
+            let src = |m: &DMatrix<f64>| &aj * m + m * aj.transpose();
+            let d_ff = solver.solve(&src(p_ff)).ok_or_else(singular)?;
+            let d_rr = solver.solve(&src(p_rr)).ok_or_else(singular)?;
+            let d_x = solver.solve(&src(x)).ok_or_else(singular)?;
+            let d_cross = &d_e * x + &e * d_x;
+            dp += d_ff + d_rr + &d_cross + d_cross.transpose();
+        }
+        let dp = (&dp + dp.transpose()) * 0.5;
+        let g: Vec<f64> = s
+            .rows
+            .iter()
+            .zip(dir.rows.iter().zip(zero.rows.iter()))
+            .map(|(r, (rd, r0))| {
+                let dr = rd - r0;
+                (r.transpose() * &dp * r)[(0, 0)] + 2.0 * (dr.transpose() * &p * r)[(0, 0)]
+            })
+            .collect();
+        grads.push(FullCarVariances::from_slice(&g));
+    }
+    if !values.iter().all(|v| v.is_finite()) {
+        return Err(ModelError::Unstable { detail: "the full car's covariance is not finite" });
+    }
+    let grads: [FullCarVariances; 8] =
+        grads.try_into().map_err(|_| ModelError::Unstable { detail: "gradient count" })?;
+    Ok((FullCarVariances::from_slice(&values), grads))
 }
