@@ -42,11 +42,7 @@ impl PyFullCar {
     /// The parameters as a dict.
     #[allow(clippy::wrong_self_convention)] // a pyclass method cannot take `self` by value
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for (k, v) in self.inner.fields().named() {
-            d.set_item(k, v)?;
-        }
-        Ok(d)
+        crate::half_car::named_dict(py, self.inner.fields().named())
     }
 }
 

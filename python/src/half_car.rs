@@ -96,11 +96,7 @@ impl PyHalfCar {
     /// The parameters as a dict (the constructor's keywords).
     #[allow(clippy::wrong_self_convention)] // a pyclass method cannot take `self` by value
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for (k, v) in self.inner.fields().named() {
-            d.set_item(k, v)?;
-        }
-        Ok(d)
+        named_dict(py, self.inner.fields().named())
     }
 
     /// Wheelbase `a + b` `m`.
@@ -133,6 +129,18 @@ impl PyHalfCar {
             f.seat_x
         )
     }
+}
+
+/// A dict of named parameters (a vehicle's `to_dict`).
+pub(crate) fn named_dict<'py>(
+    py: Python<'py>,
+    pairs: impl IntoIterator<Item = (&'static str, f64)>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (k, v) in pairs {
+        d.set_item(k, v)?;
+    }
+    Ok(d)
 }
 
 fn dampers(front: (f64, f64), rear: (f64, f64)) -> PyResult<(Damping, Damping)> {
@@ -205,10 +213,11 @@ pub fn half_car_frequency_response<'py>(
         )));
     }
     let (f, r) = dampers(front, rear)?;
+    let (car, hz) = (car.inner, freqs_hz);
+    let responses = py.detach(|| rust_response(&car, f, r, speed, &hz)).map_err(model_error)?;
     let mut columns: Vec<Vec<Complex64>> =
-        (0..11).map(|_| Vec::with_capacity(freqs_hz.len())).collect();
-    for &hz in &freqs_hz {
-        let h = rust_response(&car.inner, f, r, speed, hz).map_err(model_error)?;
+        (0..11).map(|_| Vec::with_capacity(responses.len())).collect();
+    for h in &responses {
         for (col, (_, v)) in columns.iter_mut().zip(h) {
             col.push(Complex64::new(v.re, v.im));
         }

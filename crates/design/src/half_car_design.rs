@@ -12,7 +12,9 @@ use semiactive_optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient,
     NonlinearProgram, Objective, ProblemSize, SqpSettings, SqpStatus, minimize,
 };
-use semiactive_quartercar::half_car::{HalfCar, HalfCarOutput, half_car_variance_gradients};
+use semiactive_quartercar::half_car::{
+    HalfCar, HalfCarOutput, half_car_variance_gradients, half_car_variances,
+};
 use semiactive_quartercar::{Damping, ModelError, Road};
 
 /// The per-axle problem's settings.
@@ -124,11 +126,18 @@ impl NonlinearProgram for Problem<'_> {
     fn evaluate(
         &self,
         x: &DVector<f64>,
-        _request: EvaluationRequest,
+        request: EvaluationRequest,
         out: &mut Evaluation,
     ) -> Result<(), ModelError> {
         let (f, r) = Self::dampers(x)?;
-        let (v, g) = match half_car_variance_gradients(self.car, f, r, self.road, self.speed) {
+        // the gradients cost about six times the values: only when asked for
+        let result = if request.derivatives() {
+            half_car_variance_gradients(self.car, f, r, self.road, self.speed)
+                .map(|(v, g)| (v, Some(g)))
+        } else {
+            half_car_variances(self.car, f, r, self.road, self.speed).map(|v| (v, None))
+        };
+        let (v, g) = match result {
             Ok(vg) => vg,
             // an unstable trial point: the line search backs off from a NaN
             Err(ModelError::Unstable { .. }) => {
@@ -139,7 +148,6 @@ impl NonlinearProgram for Problem<'_> {
             Err(e) => return Err(e),
         };
         let seat = HalfCarOutput::SeatAccel;
-        out.objective = v.get(seat);
         let travel = 9.0 / (self.s.rattle_space * self.s.rattle_space);
         let cons = [
             (HalfCarOutput::FrontRattle, travel),
@@ -147,14 +155,21 @@ impl NonlinearProgram for Problem<'_> {
             (HalfCarOutput::FrontDynamicLoad, 9.0),
             (HalfCarOutput::RearDynamicLoad, 9.0),
         ];
-        for (i, (o, w)) in cons.iter().enumerate() {
-            out.inequalities[i] = 1.0 - w * v.get(*o);
-            for (j, gj) in g.iter().enumerate() {
-                out.inequality_jacobian[(i, j)] = -w * gj.get(*o) * SCALE;
+        if request.values() {
+            out.objective = v.get(seat);
+            for (i, (o, w)) in cons.iter().enumerate() {
+                out.inequalities[i] = 1.0 - w * v.get(*o);
             }
         }
-        for (j, gj) in g.iter().enumerate() {
-            out.gradient[j] = gj.get(seat) * SCALE;
+        if let Some(g) = g {
+            for (i, (o, w)) in cons.iter().enumerate() {
+                for (j, gj) in g.iter().enumerate() {
+                    out.inequality_jacobian[(i, j)] = -w * gj.get(*o) * SCALE;
+                }
+            }
+            for (j, gj) in g.iter().enumerate() {
+                out.gradient[j] = gj.get(seat) * SCALE;
+            }
         }
         Ok(())
     }
@@ -179,11 +194,7 @@ pub fn optimize_half_car_axles(
     for c in [500.0, 1500.0, 3000.0] {
         let c2 = 0.5 * settings.c_max;
         let x0 = DVector::from_vec(vec![c / SCALE, c2 / SCALE, c / SCALE, c2 / SCALE]);
-        let sol = match minimize(
-            &problem,
-            &x0,
-            SqpSettings { derivatives_with_values: true, ..SqpSettings::default() },
-        ) {
+        let sol = match minimize(&problem, &x0, SqpSettings::default()) {
             Ok(s) => s,
             Err(semiactive_optimizer::sqp::MinimizeError::Solve(
                 semiactive_optimizer::sqp::SolveError::Aborted(e),
@@ -192,7 +203,7 @@ pub fn optimize_half_car_axles(
         };
         let x = &sol.x;
         let mut e = Evaluation::zeros(4, 4, 0);
-        problem.evaluate(x, EvaluationRequest::ValuesAndDerivatives, &mut e)?;
+        problem.evaluate(x, EvaluationRequest::Values, &mut e)?;
         let feasible = e.inequalities.iter().all(|g| *g >= -1e-6);
         let candidate = HalfCarDesign {
             front: (SCALE * x[0], SCALE * x[1]),

@@ -312,7 +312,7 @@ fn band_variances_match_the_quarter_cars_and_add_up() {
     // its quarter car's delayed by the wheelbase over the speed
     let tau = decoupled.wheelbase() / speed;
     for f in [0.0, 1.3, 10.0, 40.0] {
-        let h = half_car_frequency_response(&decoupled, df, dr, speed, f).unwrap();
+        let h = half_car_frequency_response(&decoupled, df, dr, speed, &[f]).unwrap()[0];
         let get = |o: HalfCarOutput| h.iter().find(|x| x.0 == o).unwrap().1;
         let qf = semiactive_quartercar::frequency_response(&front, df, Output::SprungAccel, &[f])
             .unwrap()[0];
@@ -328,7 +328,7 @@ fn band_variances_match_the_quarter_cars_and_add_up() {
         );
     }
     assert!(matches!(
-        half_car_frequency_response(&car, df, dr, speed, -1.0),
+        half_car_frequency_response(&car, df, dr, speed, &[1.0, -1.0]),
         Err(ModelError::InvalidFrequency { .. })
     ));
 }
@@ -360,7 +360,7 @@ fn weighted_seat_acceleration_is_the_quarter_cars_over_a_decoupled_axle_and_matc
     let wk = Weighting::Wk.filter();
     let f = |w: f64| {
         let hz = w / (2.0 * core::f64::consts::PI);
-        let h = half_car_frequency_response(&car, df, dr, speed, hz).unwrap();
+        let h = half_car_frequency_response(&car, df, dr, speed, &[hz]).unwrap()[0];
         let seat = h.iter().find(|x| x.0 == HalfCarOutput::SeatAccel).unwrap().1;
         (seat * wk.at_hz(hz)).norm_sqr() * 2.0 * alpha * s2 / (w * w + alpha * alpha)
     };

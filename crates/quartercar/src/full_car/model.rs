@@ -16,16 +16,17 @@
 //! paths of the road's spectrum (`c`, `d` each of half its variance) are the two limits
 //! ([`TrackCoherence`]); the coherence of `S_c - S_d` over `S_c + S_d` is frequency-dependent in
 //! between. For each of the two independent noises the covariance is §14.2's
-//! `P_ff + P_rr + e^{A tau} X + (e^{A tau} X)^T`, and they add.
+//! `P_ff + P_rr + e^{A tau} X + (e^{A tau} X)^T`, and they add (`DelayedCovariance`, shared with
+//! the half car).
 
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use crate::damping::Damping;
-use crate::error::ModelError;
+use crate::error::{ModelError, positive};
 use crate::half_car::HalfCar;
 use crate::road::Road;
-use crate::state_space::LyapunovSolver;
+use crate::state_space::DelayedCovariance;
 
 /// All states: heave, pitch, roll, the four wheels and their velocities (14), and the four road
 /// states `[c_f, d_f, c_r, d_r]`.
@@ -129,9 +130,7 @@ impl FullCar {
     pub fn new(f: FullCarFields) -> Result<Self, ModelError> {
         // every parameter but the seat's position must be positive
         for (field, value) in f.named().into_iter().take(13) {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(ModelError::NonPositiveParameter { field, value });
-            }
+            positive(field, value)?;
         }
         if !(f.seat_x.is_finite() && f.seat_x >= -f.b && f.seat_x <= f.a) {
             return Err(ModelError::NonPositiveParameter { field: "seat_x", value: f.seat_x });
@@ -375,37 +374,10 @@ pub fn full_car_variances(
     coherence: TrackCoherence,
     speed: f64,
 ) -> Result<FullCarVariances, ModelError> {
-    if !(speed.is_finite() && speed > 0.0) {
-        return Err(ModelError::NonPositiveParameter { field: "speed", value: speed });
-    }
-    let s = system(car, dampers, coherence, road, speed);
-    let solver = LyapunovSolver::new(&s.a)
-        .filter(LyapunovSolver::is_stable)
-        .ok_or(ModelError::Unstable { detail: "the full car's closed loop is not stable" })?;
-    let singular =
-        || ModelError::Unstable { detail: "the full car's Lyapunov equation is singular" };
-    let e = (&s.a * s.delay).exp();
-    let mut p = DMatrix::<f64>::zeros(STATES, STATES);
-    for (bf, br) in &s.sources {
-        let p_ff = solver.solve(&(bf * bf.transpose())).ok_or_else(singular)?;
-        let p_rr = solver.solve(&(br * br.transpose())).ok_or_else(singular)?;
-        let x = solver.solve(&(bf * br.transpose())).ok_or_else(singular)?;
-        let cross = &e * x;
-        p += p_ff + p_rr + &cross + cross.transpose();
-    }
-    let p = (&p + p.transpose()) * 0.5;
-    let v: Vec<f64> = s.rows.iter().map(|r| (r.transpose() * &p * r)[(0, 0)]).collect();
-    if !v.iter().all(|x| x.is_finite()) {
-        return Err(ModelError::Unstable { detail: "the full car's covariance is not finite" });
-    }
-    Ok(FullCarVariances {
-        heave_accel: v[0],
-        pitch_accel: v[1],
-        roll_accel: v[2],
-        seat_accel: v[3],
-        rattle: [v[4], v[5], v[6], v[7]],
-        dynamic_load: [v[8], v[9], v[10], v[11]],
-    })
+    let s = system(car, dampers, coherence, road, positive("speed", speed)?);
+    let cov = DelayedCovariance::new(s.a.clone(), &s.sources, s.delay)?;
+    let v: Vec<f64> = s.rows.iter().map(|r| cov.variance(r)).collect();
+    Ok(FullCarVariances::from_slice(&v))
 }
 
 impl FullCarVariances {
@@ -435,34 +407,13 @@ pub fn full_car_variance_gradients(
     coherence: TrackCoherence,
     speed: f64,
 ) -> Result<(FullCarVariances, [FullCarVariances; 8]), ModelError> {
-    if !(speed.is_finite() && speed > 0.0) {
-        return Err(ModelError::NonPositiveParameter { field: "speed", value: speed });
-    }
-    let coeffs = dampers.map(|d| (d.c1(), d.c2()));
-    let s = system_raw(car, coeffs, coherence, road, speed);
+    let speed = positive("speed", speed)?;
+    let s = system(car, dampers, coherence, road, speed);
     let zero = system_raw(car, [(0.0, 0.0); 4], coherence, road, speed);
-    let solver = LyapunovSolver::new(&s.a)
-        .filter(LyapunovSolver::is_stable)
-        .ok_or(ModelError::Unstable { detail: "the full car's closed loop is not stable" })?;
-    let singular =
-        || ModelError::Unstable { detail: "the full car's Lyapunov equation is singular" };
-    let tau = s.delay;
-    let e = (&s.a * tau).exp();
-    // per source: P_ff, P_rr, X
-    let mut parts = Vec::with_capacity(s.sources.len());
-    let mut p = DMatrix::<f64>::zeros(STATES, STATES);
-    for (bf, br) in &s.sources {
-        let p_ff = solver.solve(&(bf * bf.transpose())).ok_or_else(singular)?;
-        let p_rr = solver.solve(&(br * br.transpose())).ok_or_else(singular)?;
-        let x = solver.solve(&(bf * br.transpose())).ok_or_else(singular)?;
-        let cross = &e * &x;
-        p += &p_ff + &p_rr + &cross + cross.transpose();
-        parts.push((p_ff, p_rr, x));
-    }
-    let p = (&p + p.transpose()) * 0.5;
-    let values: Vec<f64> = s.rows.iter().map(|r| (r.transpose() * &p * r)[(0, 0)]).collect();
-    let mut grads = Vec::with_capacity(8);
-    for j in 0..8 {
+    let cov = DelayedCovariance::new(s.a.clone(), &s.sources, s.delay)?;
+    let values: Vec<f64> = s.rows.iter().map(|r| cov.variance(r)).collect();
+    let mut grads = [FullCarVariances::from_slice(&[0.0; 12]); 8];
+    for (j, grad) in grads.iter_mut().enumerate() {
         let mut unit = [(0.0, 0.0); 4];
         if j % 2 == 0 {
             unit[j / 2].0 = 1.0;
@@ -470,37 +421,17 @@ pub fn full_car_variance_gradients(
             unit[j / 2].1 = 1.0;
         }
         let dir = system_raw(car, unit, coherence, road, speed);
-        let aj = &dir.a - &zero.a;
-        let mut block = DMatrix::<f64>::zeros(2 * STATES, 2 * STATES);
-        block.view_mut((0, 0), (STATES, STATES)).copy_from(&(&s.a * tau));
-        block.view_mut((STATES, STATES), (STATES, STATES)).copy_from(&(&s.a * tau));
-        block.view_mut((0, STATES), (STATES, STATES)).copy_from(&(&aj * tau));
-        let d_e = block.exp().view((0, STATES), (STATES, STATES)).into_owned();
-        let mut dp = DMatrix::<f64>::zeros(STATES, STATES);
-        for (p_ff, p_rr, x) in &parts {
-            let src = |m: &DMatrix<f64>| &aj * m + m * aj.transpose();
-            let d_ff = solver.solve(&src(p_ff)).ok_or_else(singular)?;
-            let d_rr = solver.solve(&src(p_rr)).ok_or_else(singular)?;
-            let d_x = solver.solve(&src(x)).ok_or_else(singular)?;
-            let d_cross = &d_e * x + &e * d_x;
-            dp += d_ff + d_rr + &d_cross + d_cross.transpose();
-        }
-        let dp = (&dp + dp.transpose()) * 0.5;
+        let dp = cov.derivative(&(&dir.a - &zero.a))?;
         let g: Vec<f64> = s
             .rows
             .iter()
             .zip(dir.rows.iter().zip(zero.rows.iter()))
             .map(|(r, (rd, r0))| {
                 let dr = rd - r0;
-                (r.transpose() * &dp * r)[(0, 0)] + 2.0 * (dr.transpose() * &p * r)[(0, 0)]
+                (r.transpose() * &dp * r)[(0, 0)] + 2.0 * (dr.transpose() * cov.p() * r)[(0, 0)]
             })
             .collect();
-        grads.push(FullCarVariances::from_slice(&g));
+        *grad = FullCarVariances::from_slice(&g);
     }
-    if !values.iter().all(|v| v.is_finite()) {
-        return Err(ModelError::Unstable { detail: "the full car's covariance is not finite" });
-    }
-    let grads: [FullCarVariances; 8] =
-        grads.try_into().map_err(|_| ModelError::Unstable { detail: "gradient count" })?;
     Ok((FullCarVariances::from_slice(&values), grads))
 }

@@ -11,17 +11,17 @@
 //!
 //! (the cross term: `E[w(t - s) w(t - s' - tau)] = delta(s - s' - tau)` leaves
 //! `int_0^inf e^{A (u + tau)} B_f B_r^T e^{A^T u} du`). Three Lyapunov-type solves on one real
-//! Schur form of `A` (Bartels-Stewart) and one matrix exponential: no approximation of the delay
-//! (`docs/model.md` §14.2).
+//! Schur form of `A` (Bartels-Stewart) and one matrix exponential, no approximation of the delay
+//! (`crate::state_space::DelayedCovariance`, shared with the full car; `docs/model.md` §14.2).
 
 use nalgebra::{DMatrix, DVector};
 
 use super::plant::{HALF_CAR_STATES, HalfCarOutput, HalfCarPlant, Matrix10, Vector10};
 use super::vehicle::HalfCar;
 use crate::damping::Damping;
-use crate::error::ModelError;
+use crate::error::{ModelError, positive};
 use crate::road::Road;
-use crate::state_space::LyapunovSolver;
+use crate::state_space::{DelayedCovariance, NoiseSource};
 
 /// The variances of every [`HalfCarOutput`] (SI units squared).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,14 +43,6 @@ impl HalfCarVariances {
     }
 }
 
-pub(crate) fn check_speed(speed: f64) -> Result<f64, ModelError> {
-    if speed.is_finite() && speed > 0.0 {
-        Ok(speed)
-    } else {
-        Err(ModelError::NonPositiveParameter { field: "speed", value: speed })
-    }
-}
-
 /// The stationary covariance of the state `[zs, th, zuf, zur, zs', th', zuf', zur', zrf, zrr]`
 /// (see [`HalfCarPlant`]) of `car` with the modified skyhook dampers `front` and `rear` on
 /// `road` at `speed` `m/s`, the rear wheel on the front wheel's road delayed by
@@ -66,7 +58,7 @@ pub fn half_car_covariance(
     road: &Road,
     speed: f64,
 ) -> Result<Matrix10, ModelError> {
-    let speed = check_speed(speed)?;
+    let speed = positive("speed", speed)?;
     let p = HalfCarPlant::new(car, front, rear, road, speed);
     covariance(&p)
 }
@@ -82,71 +74,22 @@ pub fn half_car_variances(
     road: &Road,
     speed: f64,
 ) -> Result<HalfCarVariances, ModelError> {
-    let speed = check_speed(speed)?;
+    let speed = positive("speed", speed)?;
     let plant = HalfCarPlant::new(car, front, rear, road, speed);
     let p = covariance(&plant)?;
     Ok(HalfCarVariances { values: plant.outputs.map(|c| (c * p * c.transpose())[(0, 0)]) })
 }
 
+/// `plant` as the dynamic system of [`DelayedCovariance`]: `(A, [(B_f, B_r)])`.
+pub(crate) fn dynamic_system(plant: &HalfCarPlant) -> (DMatrix<f64>, [NoiseSource; 1]) {
+    let n = HALF_CAR_STATES;
+    let v = |b: &Vector10| DVector::from_iterator(n, b.iter().copied());
+    (DMatrix::from_iterator(n, n, plant.a.iter().copied()), [(v(&plant.b_front), v(&plant.b_rear))])
+}
+
 /// `P` of `plant` (see the module documentation).
-/// `Ok` if every eigenvalue of `a` has a negative real part.
-pub(crate) fn stable(a: &Matrix10) -> Result<(), ModelError> {
-    if a.complex_eigenvalues().iter().all(|l| l.re < 0.0 && l.re.is_finite()) {
-        Ok(())
-    } else {
-        Err(ModelError::Unstable { detail: "the half car's closed loop is not stable" })
-    }
-}
-
 fn covariance(plant: &HalfCarPlant) -> Result<Matrix10, ModelError> {
-    let d =
-        |m: &Matrix10| DMatrix::from_iterator(HALF_CAR_STATES, HALF_CAR_STATES, m.iter().copied());
-    let v = |b: &Vector10| DVector::from_iterator(HALF_CAR_STATES, b.iter().copied());
-    let p =
-        delayed_covariance_dyn(&d(&plant.a), &v(&plant.b_front), &v(&plant.b_rear), plant.delay_s)?;
-    Ok(Matrix10::from_iterator(p.iter().copied()))
-}
-
-/// The Bartels-Stewart solver of `a`, which must be stable.
-pub(crate) fn lyapunov_solver(a: &DMatrix<f64>) -> Result<LyapunovSolver, ModelError> {
-    let s = LyapunovSolver::new(a)
-        .ok_or(ModelError::Unstable { detail: "the half car's Schur form did not converge" })?;
-    if s.is_stable() {
-        Ok(s)
-    } else {
-        Err(ModelError::Unstable { detail: "the half car's closed loop is not stable" })
-    }
-}
-
-/// `X` with `A X + X A^T + C = 0` by `solver`.
-pub(crate) fn lyapunov(
-    solver: &LyapunovSolver,
-    c: &DMatrix<f64>,
-) -> Result<DMatrix<f64>, ModelError> {
-    solver
-        .solve(c)
-        .ok_or(ModelError::Unstable { detail: "the half car's Lyapunov equation is singular" })
-}
-
-/// The stationary covariance of `x' = A x + B_f w(t) + B_r w(t - tau)` for a system of any size
-/// (dynamic matrices; the three Lyapunov-type equations by Bartels-Stewart on one Schur form).
-pub(crate) fn delayed_covariance_dyn(
-    a: &DMatrix<f64>,
-    b_front: &DVector<f64>,
-    b_rear: &DVector<f64>,
-    tau: f64,
-) -> Result<DMatrix<f64>, ModelError> {
-    let solver = lyapunov_solver(a)?;
-    let solve = |b1: &DVector<f64>, b2: &DVector<f64>| lyapunov(&solver, &(b1 * b2.transpose()));
-    let p_ff = solve(b_front, b_front)?;
-    let p_rr = solve(b_rear, b_rear)?;
-    let x = solve(b_front, b_rear)?;
-    let cross = (a * tau).exp() * x;
-    let p = p_ff + p_rr + &cross + cross.transpose();
-    let p = (&p + p.transpose()) * 0.5;
-    if p.iter().all(|v| v.is_finite()) {
-        Ok(p)
-    } else {
-        Err(ModelError::Unstable { detail: "the half car's covariance is not finite" })
-    }
+    let (a, sources) = dynamic_system(plant);
+    let p = DelayedCovariance::new(a, &sources, plant.delay_s)?;
+    Ok(Matrix10::from_iterator(p.p().iter().copied()))
 }

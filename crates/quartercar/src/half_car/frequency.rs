@@ -12,13 +12,14 @@
 
 use nalgebra::{Complex, SMatrix, SVector};
 
-use super::covariance::{HalfCarVariances, check_speed, stable};
+use super::covariance::HalfCarVariances;
 use super::half_car_variances;
 use super::plant::{HalfCarOutput, HalfCarPlant};
 use super::vehicle::HalfCar;
 use crate::band::Band;
 use crate::damping::Damping;
 use crate::error::ModelError;
+use crate::error::positive;
 use crate::integral::{Quadrature, gauss_kronrod_adaptive, inaccurate, resonance_breaks};
 use crate::road::Road;
 
@@ -26,8 +27,9 @@ use crate::road::Road;
 /// value) above which a band variance is an error ([`ModelError::InaccurateBand`]).
 pub const HALF_CAR_BAND_ACCEPT: f64 = 1e-9;
 
-/// Relative rounding bound taken for one evaluation of the integrand (a 10 x 10 complex LU of a
-/// matrix whose condition stays below about 1e3 for damped cars: `1e3 x 64 eps`).
+/// Relative rounding allowance for one evaluation of the integrand: an 8 x 8 complex LU, taken as
+/// `1e3 x 64 eps` for a condition number up to 1e3 (an allowance, not a proven bound: a car so
+/// lightly damped that `j w - A_m` is worse conditioned gets a too small error estimate).
 const INTEGRAND_ROUNDING: f64 = 1.5e-11;
 
 type Cm = SMatrix<Complex<f64>, 8, 8>;
@@ -59,35 +61,53 @@ fn responses(
     }))
 }
 
+/// The complex response of every output at one frequency, in [`HalfCarOutput::ALL`] order.
+pub type HalfCarResponse = [(HalfCarOutput, Complex<f64>); 11];
+
+/// The poles of the car's response (the eigenvalues of `A_m`), checked to be stable.
+fn stable_poles(am: &SMatrix<f64, 8, 8>) -> Result<Vec<Complex<f64>>, ModelError> {
+    let poles: Vec<Complex<f64>> = am.complex_eigenvalues().iter().copied().collect();
+    if poles.iter().all(|l| l.re < 0.0 && l.re.is_finite()) {
+        Ok(poles)
+    } else {
+        Err(ModelError::Unstable { detail: "the half car's closed loop is not stable" })
+    }
+}
+
 /// The response of every output to the road under the front wheel (the rear wheel's being the
-/// same delayed by the wheelbase over `speed`), at `f_hz` `Hz`: `(output, complex gain)` per
-/// output (output unit per `m`).
+/// same delayed by the wheelbase over `speed`), at each frequency of `freqs_hz` `Hz`:
+/// `(output, complex gain)` per output (output unit per `m`), one array per frequency.
 ///
 /// # Errors
 /// [`ModelError::NonPositiveParameter`] for `speed`, [`ModelError::InvalidFrequency`] for a
-/// negative or non-finite `f_hz`, [`ModelError::Unstable`] for an unstable car.
+/// negative or non-finite frequency, [`ModelError::Unstable`] for an unstable car.
 pub fn half_car_frequency_response(
     car: &HalfCar,
     front: Damping,
     rear: Damping,
     speed: f64,
-    f_hz: f64,
-) -> Result<[(HalfCarOutput, Complex<f64>); 11], ModelError> {
-    let speed = check_speed(speed)?;
-    if !(f_hz.is_finite() && f_hz >= 0.0) {
-        return Err(ModelError::InvalidFrequency { value: f_hz });
+    freqs_hz: &[f64],
+) -> Result<Vec<HalfCarResponse>, ModelError> {
+    let speed = positive("speed", speed)?;
+    if let Some(&bad) = freqs_hz.iter().find(|f| !(f.is_finite() && **f >= 0.0)) {
+        return Err(ModelError::InvalidFrequency { value: bad });
     }
     // the road's spectrum does not enter the response; any road builds the plant
     let plant = HalfCarPlant::new(car, front, rear, &Road::asphalt(), speed);
-    stable(&plant.a)?;
     let (am, bm) = mechanical(&plant);
-    let h = responses(&plant, &am, &bm, 2.0 * core::f64::consts::PI * f_hz)
-        .ok_or(ModelError::Unstable { detail: "the half car's response is singular" })?;
-    let mut out = [(HalfCarOutput::HeaveAccel, Complex::new(0.0, 0.0)); 11];
-    for (slot, (o, v)) in out.iter_mut().zip(HalfCarOutput::ALL.iter().zip(h)) {
-        *slot = (*o, v);
-    }
-    Ok(out)
+    stable_poles(&am)?;
+    freqs_hz
+        .iter()
+        .map(|&f_hz| {
+            let h = responses(&plant, &am, &bm, 2.0 * core::f64::consts::PI * f_hz)
+                .ok_or(ModelError::Unstable { detail: "the half car's response is singular" })?;
+            let mut out = [(HalfCarOutput::HeaveAccel, Complex::new(0.0, 0.0)); 11];
+            for (slot, (o, v)) in out.iter_mut().zip(HalfCarOutput::ALL.iter().zip(h)) {
+                *slot = (*o, v);
+            }
+            Ok(out)
+        })
+        .collect()
 }
 
 /// The variances of every output over `band` (see the module documentation): the exact
@@ -111,13 +131,12 @@ pub fn half_car_band_variances(
     if let (true, Some(full)) = (band.is_full(), full) {
         return Ok(full);
     }
-    let speed = check_speed(speed)?;
+    let speed = positive("speed", speed)?;
     let plant = HalfCarPlant::new(car, front, rear, road, speed);
-    stable(&plant.a)?;
     let (am, bm) = mechanical(&plant);
     let alpha = road.a() * speed;
     let s2 = road.sigma() * road.sigma();
-    let mut poles: Vec<Complex<f64>> = am.complex_eigenvalues().iter().copied().collect();
+    let mut poles = stable_poles(&am)?;
     poles.push(Complex::new(-alpha, 0.0));
     let breaks = resonance_breaks(&poles);
     let (lo, hi) = if open { (0.0, w1) } else { (w1, w2) };

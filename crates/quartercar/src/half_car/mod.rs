@@ -20,7 +20,9 @@ mod vehicle;
 mod weighted;
 
 pub use covariance::{HalfCarVariances, half_car_covariance, half_car_variances};
-pub use frequency::{HALF_CAR_BAND_ACCEPT, half_car_band_variances, half_car_frequency_response};
+pub use frequency::{
+    HALF_CAR_BAND_ACCEPT, HalfCarResponse, half_car_band_variances, half_car_frequency_response,
+};
 pub use gradient::half_car_variance_gradients;
 pub use plant::{HALF_CAR_STATES, HalfCarOutput, HalfCarPlant};
 pub use vehicle::{HalfCar, HalfCarFields};

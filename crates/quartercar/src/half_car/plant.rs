@@ -92,8 +92,9 @@ impl HalfCarOutput {
     }
 
     /// Position in [`Self::ALL`].
-    pub fn index(self) -> usize {
-        Self::ALL.iter().position(|&o| o == self).unwrap_or(0)
+    pub const fn index(self) -> usize {
+        // the declaration order is `ALL`'s
+        self as usize
     }
 }
 

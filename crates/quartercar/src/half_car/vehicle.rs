@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::ModelError;
+use crate::error::{ModelError, positive};
 use crate::vehicle::QuarterCar;
 
 /// A half car in the pitch plane: a rigid body of mass `ms` and pitch inertia `iy` on two axles
@@ -72,14 +72,6 @@ impl TryFrom<HalfCarFields> for HalfCar {
 impl From<HalfCar> for HalfCarFields {
     fn from(c: HalfCar) -> Self {
         c.f
-    }
-}
-
-fn positive(field: &'static str, value: f64) -> Result<f64, ModelError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(ModelError::NonPositiveParameter { field, value })
     }
 }
 

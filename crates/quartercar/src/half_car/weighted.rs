@@ -9,13 +9,14 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::covariance::check_speed;
 use super::plant::{HALF_CAR_STATES, HalfCarOutput, HalfCarPlant};
 use super::vehicle::HalfCar;
 use crate::comfort::Weighting;
 use crate::damping::Damping;
 use crate::error::ModelError;
+use crate::error::positive;
 use crate::road::Road;
+use crate::state_space::DelayedCovariance;
 
 /// The augmented system `(A, B_f, B_r, c)` of `plant` with `weighting` on the seat acceleration,
 /// `c` the row of the weighted acceleration.
@@ -69,11 +70,10 @@ pub fn half_car_weighted_seat_variance(
     speed: f64,
     weighting: Weighting,
 ) -> Result<f64, ModelError> {
-    let speed = check_speed(speed)?;
+    let speed = positive("speed", speed)?;
     let plant = HalfCarPlant::new(car, front, rear, road, speed);
     let (a, bf, br, c) = augmented(&plant, weighting);
-    let p = super::covariance::delayed_covariance_dyn(&a, &bf, &br, plant.delay_s)?;
-    let v = (c.transpose() * &p * &c)[(0, 0)];
+    let v = DelayedCovariance::new(a, &[(bf, br)], plant.delay_s)?.variance(&c);
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {

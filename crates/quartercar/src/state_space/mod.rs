@@ -21,11 +21,13 @@
 //! white noise of unit intensity, appends `zr` as a fifth state ([`with_road_filter`]).
 
 mod bartels_stewart;
+mod delayed;
 mod export;
 mod lyapunov;
 mod plant;
 
 pub(crate) use bartels_stewart::LyapunovSolver;
+pub(crate) use delayed::{DelayedCovariance, NoiseSource};
 pub use export::{DenseMatrix, LinearSystem, RoadInput, state_space};
 pub use lyapunov::{lyapunov_covariance, lyapunov_variances};
 pub use plant::{
