@@ -54,67 +54,88 @@ impl LyapunovSolver {
     pub(crate) fn solve(&self, c: &DMatrix<f64>) -> Option<DMatrix<f64>> {
         let n = self.t.nrows();
         let g = -(self.q.transpose() * c * &self.q);
+        // column-major slices: `t[r + c n]` is `T_rc`; plain loops, no temporaries per block
+        let t = self.t.as_slice();
         let mut y = DMatrix::<f64>::zeros(n, n);
         for &(i0, p) in self.blocks.iter().rev() {
             for &(j0, q) in self.blocks.iter().rev() {
                 // R = G_ij - sum_{k > i} T_ik Y_kj - sum_{l > j} Y_il T_jl^T
-                let mut r = g.view((i0, j0), (p, q)).into_owned();
-                let after_i = i0 + p;
-                if after_i < n {
-                    let tik = self.t.view((i0, after_i), (p, n - after_i));
-                    let ykj = y.view((after_i, j0), (n - after_i, q));
-                    r -= tik * ykj;
-                }
-                let after_j = j0 + q;
-                if after_j < n {
-                    let yil = y.view((i0, after_j), (p, n - after_j));
-                    let tjl = self.t.view((j0, after_j), (q, n - after_j));
-                    r -= yil * tjl.transpose();
-                }
-                // T_ii Y + Y T_jj^T = R: (I_q (x) T_ii + T_jj (x) I_p) vec(Y) = vec(R)
-                let tii = self.t.view((i0, i0), (p, p));
-                let tjj = self.t.view((j0, j0), (q, q));
-                let m = p * q;
-                let mut k = Matrix4::<f64>::identity();
-                let mut rhs = Vector4::<f64>::zeros();
-                for col in 0..q {
-                    for row in 0..p {
-                        let e = col * p + row;
-                        rhs[e] = r[(row, col)];
-                        for col2 in 0..q {
-                            for row2 in 0..p {
-                                let f = col2 * p + row2;
-                                let mut v = 0.0;
-                                if col == col2 {
-                                    v += tii[(row, row2)];
-                                }
-                                if row == row2 {
-                                    v += tjj[(col, col2)];
-                                }
-                                k[(e, f)] = v;
+                let mut r = [0.0_f64; 4];
+                {
+                    let ys = y.as_slice();
+                    for b in 0..q {
+                        for a in 0..p {
+                            let (i, j) = (i0 + a, j0 + b);
+                            let mut s = g[(i, j)];
+                            for k in (i0 + p)..n {
+                                s -= t[i + k * n] * ys[k + j * n];
                             }
+                            for l in (j0 + q)..n {
+                                s -= ys[i + l * n] * t[j + l * n];
+                            }
+                            r[b * p + a] = s;
                         }
                     }
                 }
-                let sol = if m == 4 {
-                    k.lu().solve(&rhs)?
-                } else {
-                    let km = k.view((0, 0), (m, m)).into_owned();
-                    let rm = rhs.rows(0, m).into_owned();
-                    let s = km.lu().solve(&rm)?;
-                    let mut full = Vector4::zeros();
-                    full.rows_mut(0, m).copy_from(&s);
-                    full
-                };
-                for col in 0..q {
-                    for row in 0..p {
-                        y[(i0 + row, j0 + col)] = sol[col * p + row];
+                let sol = Self::block_solve(t, n, (i0, p), (j0, q), r)?;
+                for b in 0..q {
+                    for a in 0..p {
+                        y[(i0 + a, j0 + b)] = sol[b * p + a];
                     }
                 }
             }
         }
         let x = &self.q * y * self.q.transpose();
         x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+
+    /// `T_ii Y + Y T_jj^T = R` for one `p x q` block (`p, q` in 1..=2), as
+    /// `(I_q (x) T_ii + T_jj (x) I_p) vec(Y) = vec(R)` (`None` if singular).
+    fn block_solve(
+        t: &[f64],
+        n: usize,
+        (i0, p): (usize, usize),
+        (j0, q): (usize, usize),
+        r: [f64; 4],
+    ) -> Option<[f64; 4]> {
+        let m = p * q;
+        if m == 1 {
+            let d = t[i0 + i0 * n] + t[j0 + j0 * n];
+            return (d != 0.0).then(|| [r[0] / d, 0.0, 0.0, 0.0]);
+        }
+        let mut k = Matrix4::<f64>::identity();
+        let mut rhs = Vector4::<f64>::zeros();
+        for col in 0..q {
+            for row in 0..p {
+                let e = col * p + row;
+                rhs[e] = r[e];
+                for col2 in 0..q {
+                    for row2 in 0..p {
+                        let f = col2 * p + row2;
+                        let mut v = 0.0;
+                        if col == col2 {
+                            v += t[(i0 + row) + (i0 + row2) * n];
+                        }
+                        if row == row2 {
+                            v += t[(j0 + col) + (j0 + col2) * n];
+                        }
+                        k[(e, f)] = v;
+                    }
+                }
+            }
+        }
+        let sol = if m == 4 {
+            k.lu().solve(&rhs)?
+        } else {
+            // m == 2: the 2 x 2 system in the top-left corner
+            let (a, b, c, d) = (k[(0, 0)], k[(0, 1)], k[(1, 0)], k[(1, 1)]);
+            let det = a * d - b * c;
+            if det == 0.0 {
+                return None;
+            }
+            Vector4::new((d * rhs[0] - b * rhs[1]) / det, (a * rhs[1] - c * rhs[0]) / det, 0.0, 0.0)
+        };
+        Some([sol[0], sol[1], sol[2], sol[3]])
     }
 }
 

@@ -9,30 +9,32 @@
 //! A P_ff + P_ff A^T + B_f B_f^T = 0,  A P_rr + P_rr A^T + B_r B_r^T = 0,  A X + X A^T + B_f B_r^T = 0
 //! ```
 //!
-//! all on one Schur form of `A` ([`LyapunovSolver`]). Its derivative in a direction `A_j` of `A`
-//! solves the same equations with the sources `A_j M + M A_j^T` (`M` each of `P_ff`, `P_rr`,
-//! `X`), and `dE` is the upper-right block of `exp([[A tau, A_j tau], [0, A tau]])` (the Fréchet
-//! derivative of the exponential).
+//! all on one Schur form of `A` ([`LyapunovSolver`]). The equations are linear in their sources, so
+//! two solves serve every source: `S = sum_s (P_ff,s + P_rr,s)` and `X = sum_s X_s`, with
+//! `P = S + E X + (E X)^T`. The derivative in a direction `A_j` of `A` solves the same two
+//! equations with the sources `A_j M + M A_j^T` (`M` each of `S`, `X`), and `dE` is the
+//! Fréchet derivative of the exponential at `A tau` in the direction `A_j tau`
+//! ([`ExpFrechet`], which shares its work across directions).
 
 use nalgebra::{DMatrix, DVector};
 
-use super::LyapunovSolver;
+use super::{ExpFrechet, LyapunovSolver};
 use crate::error::ModelError;
 
 /// One noise source's inputs `(B_f, B_r)`: now and `tau` later.
 pub(crate) type NoiseSource = (DVector<f64>, DVector<f64>);
 
-/// One noise source's parts: `(P_ff, P_rr, X)`.
-type Parts = (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>);
-
 /// The covariance and what its derivatives reuse.
 #[derive(Debug, Clone)]
 pub(crate) struct DelayedCovariance {
-    a: DMatrix<f64>,
     tau: f64,
     solver: LyapunovSolver,
-    e: DMatrix<f64>,
-    parts: Vec<Parts>,
+    /// `e^{A tau}` and its derivatives
+    exp: ExpFrechet,
+    /// `S = sum_s (P_ff,s + P_rr,s)`
+    s: DMatrix<f64>,
+    /// `X = sum_s X_s`
+    x: DMatrix<f64>,
     p: DMatrix<f64>,
 }
 
@@ -57,24 +59,23 @@ impl DelayedCovariance {
         if !solver.is_stable() {
             return Err(ModelError::Unstable { detail: "the closed loop is not stable" });
         }
-        let e = (&a * tau).exp();
+        let exp = ExpFrechet::new(&(&a * tau))
+            .ok_or(ModelError::Unstable { detail: "the exponential e^{A tau} is not finite" })?;
         let n = a.nrows();
-        let mut p = DMatrix::<f64>::zeros(n, n);
-        let mut parts = Vec::with_capacity(sources.len());
+        let (mut own, mut cross) = (DMatrix::<f64>::zeros(n, n), DMatrix::<f64>::zeros(n, n));
         for (bf, br) in sources {
-            let solve = |b1: &DVector<f64>, b2: &DVector<f64>| {
-                solver.solve(&(b1 * b2.transpose())).ok_or_else(singular)
-            };
-            let (p_ff, p_rr, x) = (solve(bf, bf)?, solve(br, br)?, solve(bf, br)?);
-            let cross = &e * &x;
-            p += &p_ff + &p_rr + &cross + cross.transpose();
-            parts.push((p_ff, p_rr, x));
+            own += bf * bf.transpose() + br * br.transpose();
+            cross += bf * br.transpose();
         }
+        let s = solver.solve(&own).ok_or_else(singular)?;
+        let x = solver.solve(&cross).ok_or_else(singular)?;
+        let ex = exp.exp() * &x;
+        let p = &s + (&ex + ex.transpose());
         let p = (&p + p.transpose()) * 0.5;
         if !p.iter().all(|v| v.is_finite()) {
             return Err(ModelError::Unstable { detail: "the covariance is not finite" });
         }
-        Ok(Self { a, tau, solver, e, parts, p })
+        Ok(Self { tau, solver, exp, s, x, p })
     }
 
     /// The covariance `P`.
@@ -92,21 +93,16 @@ impl DelayedCovariance {
     /// # Errors
     /// [`ModelError::Unstable`] if a Lyapunov solve is singular.
     pub(crate) fn derivative(&self, a_j: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
-        let n = self.a.nrows();
-        let mut block = DMatrix::<f64>::zeros(2 * n, 2 * n);
-        block.view_mut((0, 0), (n, n)).copy_from(&(&self.a * self.tau));
-        block.view_mut((n, n), (n, n)).copy_from(&(&self.a * self.tau));
-        block.view_mut((0, n), (n, n)).copy_from(&(a_j * self.tau));
-        let d_e = block.exp().view((0, n), (n, n)).into_owned();
+        let d_e = self
+            .exp
+            .derivative(&(a_j * self.tau))
+            .ok_or(ModelError::Unstable { detail: "the derivative of e^{A tau} is not finite" })?;
         let source = |m: &DMatrix<f64>| a_j * m + m * a_j.transpose();
-        let mut dp = DMatrix::<f64>::zeros(n, n);
-        for (p_ff, p_rr, x) in &self.parts {
-            let solve = |m: &DMatrix<f64>| self.solver.solve(&source(m)).ok_or_else(singular);
-            // X's equation has a non-symmetric source, but its derivative's is A_j X + X A_j^T
-            let (d_ff, d_rr, d_x) = (solve(p_ff)?, solve(p_rr)?, solve(x)?);
-            let d_cross = &d_e * x + &self.e * d_x;
-            dp += d_ff + d_rr + &d_cross + d_cross.transpose();
-        }
+        let solve = |m: &DMatrix<f64>| self.solver.solve(&source(m)).ok_or_else(singular);
+        // X's equation has a non-symmetric source, but its derivative's is A_j X + X A_j^T
+        let (d_s, d_x) = (solve(&self.s)?, solve(&self.x)?);
+        let d_cross = &d_e * &self.x + self.exp.exp() * d_x;
+        let dp = d_s + &d_cross + d_cross.transpose();
         Ok((&dp + dp.transpose()) * 0.5)
     }
 }

@@ -22,12 +22,14 @@
 
 mod bartels_stewart;
 mod delayed;
+mod exp_frechet;
 mod export;
 mod lyapunov;
 mod plant;
 
 pub(crate) use bartels_stewart::LyapunovSolver;
 pub(crate) use delayed::{DelayedCovariance, NoiseSource};
+pub(crate) use exp_frechet::ExpFrechet;
 pub use export::{DenseMatrix, LinearSystem, RoadInput, state_space};
 pub use lyapunov::{lyapunov_covariance, lyapunov_variances};
 pub use plant::{
