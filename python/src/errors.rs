@@ -202,7 +202,9 @@ pub fn simulation_error(err: SimulationError) -> PyErr {
         SimulationError::IncommensurateRate { .. } | SimulationError::TooLong { .. } => {
             SettingsError::new_err(msg)
         }
-        SimulationError::NonFiniteForce { .. } => SolverError::new_err(msg),
+        SimulationError::NonFiniteForce { .. } | SimulationError::Diverged { .. } => {
+            SolverError::new_err(msg)
+        }
         SimulationError::NoSamples { .. } | SimulationError::AboveNyquist { .. } => {
             SettingsError::new_err(msg)
         }

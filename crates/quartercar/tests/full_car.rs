@@ -38,7 +38,7 @@ fn identical_paths_reduce_to_the_half_car() {
         for (i, (a, b)) in pairs.iter().enumerate() {
             assert!(rel(*a, *b) < 1e-9, "{road:?} {speed} #{i}: {a} vs {b}");
         }
-        assert!(v.roll_accel < 1e-20 * v.heave_accel, "no roll: {}", v.roll_accel);
+        assert!((0.0..=1e-20 * v.heave_accel).contains(&v.roll_accel), "no roll: {}", v.roll_accel);
     }
 }
 
@@ -187,5 +187,45 @@ fn gradients_match_central_differences() {
                 g[i]
             );
         }
+    }
+}
+
+/// The mechanics for simulation with the linear dampers' forces as inputs give the same `x'` as
+/// the analytic model's system matrix, on a random state and random road states.
+#[test]
+fn mechanics_agree_with_the_analytic_system() {
+    use semiactive_quartercar::full_car::{FullCarMechanics, FullCarState};
+    let (_, full, dampers, ..) = cars();
+    let s = system(&full, &dampers, TrackCoherence::Independent, &Road::asphalt(), 20.0);
+    let m = FullCarMechanics::new(&full);
+    let mut seed = 77_u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+    };
+    let x = FullCarState::from_fn(|_, _| rnd());
+    let road = [rnd(), rnd(), rnd(), rnd()]; // [c_f, d_f, c_r, d_r]
+    let zr = [road[0] + road[1], road[0] - road[1], road[2] + road[3], road[2] - road[3]];
+    let u: [f64; 4] = core::array::from_fn(|i| {
+        let (_, rel) = m.travel(&x, i);
+        let (_, body) = m.body_at(&x, i);
+        dampers[i].c1() * rel + dampers[i].c2() * body
+    });
+    let dx = m.derivative(&x, &u, &zr);
+    let full_state = DVector::from_iterator(18, x.iter().chain(road.iter()).copied());
+    let want = &s.a * full_state;
+    for i in 0..14 {
+        assert!((dx[i] - want[i]).abs() <= 1e-9 * want[i].abs().max(1.0), "state {i}");
+    }
+    // the outputs: seat acceleration and the dynamic loads
+    let seat = FullCarMechanics::accel_at(&dx, m.seat);
+    let seat_want =
+        s.rows[3].dot(&DVector::from_iterator(18, x.iter().chain(road.iter()).copied()));
+    assert!((seat - seat_want).abs() <= 1e-9 * seat_want.abs().max(1.0));
+    for i in 0..4 {
+        let load = m.dynamic_load(&x, &zr, i);
+        let want =
+            s.rows[8 + i].dot(&DVector::from_iterator(18, x.iter().chain(road.iter()).copied()));
+        assert!((load - want).abs() <= 1e-9 * want.abs().max(1.0), "load {i}");
     }
 }

@@ -5,6 +5,7 @@
 //! the H2-optimal active limit ([`lqr`]), the passive reference of equal road holding
 //! ([`PassiveCurve`]) and the [`loss_chain`] that puts them side by side.
 
+mod corner_controller;
 mod damper;
 mod estimator;
 mod law;
@@ -17,6 +18,7 @@ mod policy;
 mod product;
 mod sensors;
 
+pub use corner_controller::CornerController;
 pub use damper::{
     Damper, DamperError, DamperKind, MAX_TABLE_POINTS, MR_DEFAULT_MODEL, MR_DEFAULT_RESPONSE_TIME_S,
 };

@@ -3,31 +3,25 @@
 //! lag; the force is the damper's at the true relative velocity, at every integration stage
 //! (run with continuous sampling).
 
-use semiactive_controller::{Config, Measurement, Output, State};
+use semiactive_controller::{Config, Output};
 use semiactive_quartercar::QuarterCar;
 use semiactive_quartercar::simulation::{ForceLaw, SimState};
 
+use super::corner_controller::CornerController;
 use super::damper::Damper;
 use super::law::EstimateStats;
-use super::plant::DamperPlant;
 use super::sensors::SensorSet;
 
 /// The controller, its sensors and the damper.
 #[derive(Debug, Clone)]
 pub struct ProductLaw<const R: usize, const B: usize> {
     car: QuarterCar,
-    config: Config<R, B>,
-    state: State<B>,
-    plant: DamperPlant,
-    sensors: SensorSet,
+    corner: CornerController<R, B>,
     hold: usize,
     step: usize,
-    period_us: u32,
-    timestamp_us: u32,
     last_force: f64,
     warm_up: f64,
     stats: EstimateStats,
-    report: Output,
     road_counts: [usize; R],
     band_counts: [usize; B],
 }
@@ -44,21 +38,14 @@ impl<const R: usize, const B: usize> ProductLaw<R, B> {
         hold: usize,
         warm_up: f64,
     ) -> Self {
-        let period_us = (1.0e6 / config.settings().sample_rate_hz).round() as u32;
         Self {
             car,
-            config,
-            state: State::new(),
-            plant: DamperPlant::new(damper),
-            sensors,
+            corner: CornerController::new(config, damper, sensors),
             hold: hold.max(1),
             step: 0,
-            period_us,
-            timestamp_us: 0,
             last_force: 0.0,
             warm_up,
             stats: EstimateStats::default(),
-            report: Output::default(),
             road_counts: [0; R],
             band_counts: [0; B],
         }
@@ -84,20 +71,10 @@ impl<const R: usize, const B: usize> ForceLaw for ProductLaw<R, B> {
     fn force(&mut self, s: &SimState) -> (f64, Output) {
         let c = &s.car;
         if s.stage == 0.0 {
-            self.plant.advance(s.t);
+            self.corner.advance(s.t);
             if self.step.is_multiple_of(self.hold) {
                 let accel = (-self.last_force - self.car.k() * c.rattle()) / self.car.ms();
-                let r = self.sensors.read(c.rattle(), accel);
-                self.timestamp_us = self.timestamp_us.wrapping_add(self.period_us);
-                let m = Measurement {
-                    rel_displacement: r.rel_displacement as f32,
-                    speed: s.speed as f32,
-                    timestamp_us: self.timestamp_us,
-                    body_accel: r.body_accel.map(|a| a as f32),
-                };
-                let out = self.config.step(&mut self.state, &m);
-                let cmd = self.plant.damper().command_from_controller(f64::from(out.current));
-                self.plant.set_target(cmd);
+                let out = *self.corner.sample(c.rattle(), accel, s.speed);
                 if s.t >= self.warm_up {
                     self.stats.add(f64::from(out.body_velocity), c.zs_dot);
                     if let Some(k) = self.road_counts.get_mut(usize::from(out.road)) {
@@ -107,12 +84,11 @@ impl<const R: usize, const B: usize> ForceLaw for ProductLaw<R, B> {
                         *k += 1;
                     }
                 }
-                self.report = out;
             }
             self.step += 1;
         }
-        let u = self.plant.force(c.rel_velocity());
+        let u = self.corner.force(c.rel_velocity());
         self.last_force = u;
-        (u, self.report)
+        (u, *self.corner.report())
     }
 }

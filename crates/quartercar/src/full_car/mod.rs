@@ -3,8 +3,10 @@
 //! wheels on the front wheels' paths delayed by the wheelbase over the speed (`docs/model.md`
 //! §15).
 
+mod mechanics;
 mod model;
 
+pub use mechanics::{FULL_CAR_STATES, FullCarMechanics, FullCarState};
 pub use model::{
     Corner, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence,
     full_car_variance_gradients, full_car_variances, system,

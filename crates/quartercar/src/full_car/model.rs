@@ -48,10 +48,12 @@ pub enum Corner {
 impl Corner {
     /// The four corners in this order.
     pub const ALL: [Self; 4] = [Self::FrontLeft, Self::FrontRight, Self::RearLeft, Self::RearRight];
-    fn front(self) -> bool {
+    /// `true` for the front axle.
+    pub const fn front(self) -> bool {
         matches!(self, Self::FrontLeft | Self::FrontRight)
     }
-    fn left(self) -> bool {
+    /// `true` for the left side.
+    pub const fn left(self) -> bool {
         matches!(self, Self::FrontLeft | Self::RearLeft)
     }
 }
@@ -180,10 +182,12 @@ impl FullCar {
         &self.f
     }
 
-    fn x(&self, c: Corner) -> f64 {
+    /// Corner `c`'s position ahead of the centre of mass `m` (`a` or `-b`).
+    pub const fn x(&self, c: Corner) -> f64 {
         if c.front() { self.f.a } else { -self.f.b }
     }
-    fn y(&self, c: Corner) -> f64 {
+    /// Corner `c`'s position left of the centre of mass `m` (half a track, `+` left).
+    pub const fn y(&self, c: Corner) -> f64 {
         let t = if c.front() { self.f.track_front } else { self.f.track_rear };
         if c.left() { 0.5 * t } else { -0.5 * t }
     }
@@ -204,6 +208,22 @@ pub enum TrackCoherence {
         /// The difference profile's road.
         difference: Road,
     },
+}
+
+impl TrackCoherence {
+    /// The common and the difference profiles' roads for `road` (`None`: the profile is zero):
+    /// `road` and none for identical paths, `road` with `sigma / sqrt 2` for both for independent
+    /// ones.
+    pub fn profiles(&self, road: &Road) -> (Option<Road>, Option<Road>) {
+        match *self {
+            Self::Identical => (Some(*road), None),
+            Self::Independent => {
+                let half = |r: &Road| Road::new(r.a(), r.sigma() / 2f64.sqrt()).ok();
+                (half(road), half(road))
+            }
+            Self::CommonDifference { common, difference } => (Some(common), Some(difference)),
+        }
+    }
 }
 
 /// The full car's variances (SI units squared).
@@ -305,14 +325,7 @@ fn system_raw(
         row += road_row(c) * (kt / mu);
         a.set_row(10 + k, &row.transpose());
     }
-    let (common, difference) = match coherence {
-        TrackCoherence::Identical => (Some(*road), None),
-        TrackCoherence::Independent => {
-            let half = |r: &Road| Road::new(r.a(), r.sigma() / 2f64.sqrt()).ok();
-            (half(road), half(road))
-        }
-        TrackCoherence::CommonDifference { common, difference } => (Some(common), Some(difference)),
-    };
+    let (common, difference) = coherence.profiles(road);
     let mut sources = Vec::new();
     // a profile's filter decays at alpha even without noise (d = 0 stays 0)
     let (ac, ad) =

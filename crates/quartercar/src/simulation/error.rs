@@ -82,6 +82,12 @@ pub enum SimulationError {
         /// The value returned.
         value: f64,
     },
+    /// The state became infinite or NaN (an unstable closed loop).
+    #[error("the state is not finite at t = {t:?} s (the closed loop diverged)")]
+    Diverged {
+        /// The simulated time `s`.
+        t: f64,
+    },
 }
 
 pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64, SimulationError> {
