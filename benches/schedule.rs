@@ -9,10 +9,16 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use semiactive::design::closed_loop::{Damper, Sensors};
+use semiactive::design::full_car_loop::{
+    FullCarLaw, FullCarLoopOptions, axle_schedules, simulate_full_car,
+};
 use semiactive::design::semi_active::{DissipativeRange, SemiActivePredictor};
 use semiactive::design::{
     BandOptimizer, BandPolicy, DampingModel, DampingSchedule, DampingSettings, NamedRoad,
 };
+use semiactive::quartercar::full_car::{FullCar, TrackCoherence};
+use semiactive::quartercar::half_car::HalfCar;
 use semiactive::quartercar::{Band, Output, QuarterCar, Road};
 
 fn benches(c: &mut Criterion) {
@@ -70,6 +76,41 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             let eq = predictor.equivalent(black_box(1000.0), black_box(4000.0)).unwrap();
             predictor.variance_gradient(&eq, Output::SprungAccel, Band::PAPER[1]).unwrap()
+        })
+    });
+    // issue 13: the full car's schedule (each axle's corner as a quarter car, the product's
+    // configuration for each: schedule, Kalman tables, RMS tables) and a 10 s closed-loop run of
+    // the product at four corners
+    let full = FullCar::from_half_car(&HalfCar::paper_axles(), 450.0, 1.5, 1.48, 0.35).unwrap();
+    let damper = Damper::mr_default();
+    g.sample_size(10);
+    g.bench_function("full car: per-axle schedules and controller configurations", |b| {
+        b.iter(|| {
+            axle_schedules(black_box(&full), QuarterCar::PAPER_RATTLE_SPACE, &settings, &damper)
+                .unwrap()
+        })
+    });
+    let axles = axle_schedules(&full, QuarterCar::PAPER_RATTLE_SPACE, &settings, &damper).unwrap();
+    let law =
+        FullCarLaw::Product { configs: axles.configs.clone(), damper, sensors: Sensors::default() };
+    let options = FullCarLoopOptions {
+        duration: 10.0,
+        warm_up: 1.0,
+        batch_duration: 1.0,
+        ..FullCarLoopOptions::default()
+    };
+    g.bench_function("full car: 10 s closed loop, the product at four corners", |b| {
+        b.iter(|| {
+            simulate_full_car(
+                black_box(&full),
+                &Road::asphalt(),
+                20.0,
+                TrackCoherence::Independent,
+                &law,
+                &options,
+                &|| false,
+            )
+            .unwrap()
         })
     });
     g.finish();

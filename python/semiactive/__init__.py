@@ -55,7 +55,13 @@ from semiactive._native import (
     weighted_accel_variance,
     weighted_accel_variance_grad,
 )
-from semiactive.closed_loop import LossChainResult, LossChainRun, loss_chain
+from semiactive.closed_loop import (
+    FullCarLoopResult,
+    LossChainResult,
+    LossChainRun,
+    full_car_closed_loop,
+    loss_chain,
+)
 from semiactive.damping import (
     DampingResult,
     DampingSchedule,
@@ -87,6 +93,7 @@ __all__ = [
     "DampingSettings",
     "FrequencyError",
     "FullCar",
+    "FullCarLoopResult",
     "HalfCar",
     "IndexOutOfRangeError",
     "LossChainResult",
@@ -108,6 +115,7 @@ __all__ = [
     "baselines",
     "comfort_class",
     "frequency_response",
+    "full_car_closed_loop",
     "full_car_variances",
     "half_car_frequency_response",
     "half_car_variances",

@@ -44,6 +44,7 @@ __all__ = [
     "half_car_variances",
     "half_car_variances_grad",
     "half_car_weighted_seat_variance",
+    "full_car_closed_loop_run",
     "loss_chain_run",
     "optimize_band",
     "optimize_half_car_axles",
@@ -485,6 +486,18 @@ class Damper:
     def command_range(self) -> Tuple[float, float]: ...
     def force(self, v: float, command: float) -> float: ...
 
+def full_car_closed_loop_run(
+    car: FullCar,
+    road: Road,
+    speed: float,
+    damper: Damper,
+    rel_displacement_noise_m: float,
+    body_accelerometer: Optional[Tuple[float, float]],
+    tracks: str = "independent",
+    duration: float = 200.0,
+    seed: int = 1,
+    rattle_space: float = 0.091,
+) -> dict[str, Any]: ...
 def loss_chain_run(
     car: QuarterCar,
     segments: List[Tuple[Road, float, float]],

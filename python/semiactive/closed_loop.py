@@ -21,7 +21,16 @@ from dataclasses import dataclass, field
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 from semiactive import _limits
-from semiactive._native import Damper, DampingSchedule, QuarterCar, loss_chain_run
+from semiactive._native import (
+    Damper,
+    DampingSchedule,
+    FullCar,
+    HalfCar,
+    QuarterCar,
+    Road,
+    full_car_closed_loop_run,
+    loss_chain_run,
+)
 from semiactive.simulation import SegmentSpec, _segments
 
 #: The loss chain's default drive: the paper's three roads, 100 s each (20, 20, 15 m/s).
@@ -248,4 +257,82 @@ def loss_chain(
         product_band_share=list(raw["product_band_share"]),
         passive_curve=dict(raw["passive_curve"]),
         segments=[(n, r, v, d) for n, r, v, d, _, _ in segs],
+    )
+
+
+@dataclass(frozen=True)
+class FullCarLoopResult:
+    """The product at the four corners of a full car against the passive dampers of equal road
+    holding (``semiactive_design::full_car_loop``, ``docs/model.md`` §15.4).
+
+    Attributes:
+        product, passive_match_run: the simulated runs (dicts: ``seat_accel`` and
+            ``seat_weighted`` (ISO 2631-1 ``W_k``) [m/s^2], ``heave_accel`` [m/s^2],
+            ``pitch_accel`` and ``roll_accel`` [rad/s^2], ``load`` [-] and ``rattle`` [m] per
+            corner (front-left, front-right, rear-left, rear-right), ``road_holding``
+            ``sqrt(mean load^2)``, ``rel_error`` (batch standard errors of the seat RMS and the
+            road holding)).
+        passive_match: the most comfortable passive dampers per axle (``c_front``, ``c_rear``
+            [Ns/m]) with the product's road holding or better, exact (``seat_accel``,
+            ``road_holding``, ``beyond``: none holds the road as well).
+        comfort_gain: ``1 - product seat RMS / passive match seat RMS``.
+        weighted_gain: the same for ``a_w``, both simulated.
+        schedules: ``{"front": cells, "rear": cells}``, ``cells[road][band] = (c1, c2)``
+            [Ns/m], the paper's roads and bands for each axle's corner.
+    """
+
+    product: Dict[str, Any]
+    passive_match_run: Dict[str, Any]
+    passive_match: Dict[str, Any]
+    comfort_gain: float
+    weighted_gain: float
+    schedules: Dict[str, List[List[Tuple[float, float]]]]
+
+
+def full_car_closed_loop(
+    car: Optional[FullCar] = None,
+    road: Union[str, Road] = "asphalt",
+    speed: float = 20.0,
+    *,
+    damper: Optional[Damper] = None,
+    sensors: SensorSpec = "default",
+    tracks: str = "independent",
+    duration: float = 200.0,
+    seed: int = 1,
+) -> FullCarLoopResult:
+    """Runs the product at every corner of a full car and compares it with the passive dampers
+    of equal road holding.
+
+    Each axle's corner is designed as a quarter car (its share of the sprung mass, its wheel,
+    spring and tyre; the paper's roads and bands, the coefficients bounded by ``damper``), and
+    its controller runs at both corners of the axle with its own sensors.
+
+    Args:
+        car: the vehicle (``FullCar.from_half_car(HalfCar())`` if None).
+        road: a :class:`Road` or a preset's name (``Road.preset``); speed [m/s].
+        damper: the damper at each corner (``Damper.mr_default()`` if None).
+        sensors: as for :func:`loss_chain`.
+        tracks: ``"independent"`` or ``"identical"`` left and right wheel paths.
+        duration: simulated time [s] (at most 3600; 5 s warm-up).
+        seed: road and sensor-noise seed.
+
+    Raises:
+        ParameterError, SettingsError (ValueErrors) for bad input; KeyboardInterrupt on Ctrl-C.
+    """
+    car = FullCar.from_half_car(HalfCar()) if car is None else car
+    damper = Damper.mr_default() if damper is None else damper
+    if isinstance(road, str):
+        road = Road.preset(road)
+    seed = _limits.count(seed, "seed", *_limits.SEED_RANGE)
+    noise, accel = _sensors(sensors)
+    raw = full_car_closed_loop_run(
+        car, road, float(speed), damper, noise, accel, str(tracks), float(duration), int(seed)
+    )
+    return FullCarLoopResult(
+        product=dict(raw["product"]),
+        passive_match_run=dict(raw["passive_match_run"]),
+        passive_match=dict(raw["passive_match"]),
+        comfort_gain=float(raw["comfort_gain"]),
+        weighted_gain=float(raw["weighted_gain"]),
+        schedules={k: [list(row) for row in v] for k, v in raw["schedules"].items()},
     )

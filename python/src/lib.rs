@@ -12,6 +12,7 @@ mod errors;
 mod fmu;
 mod frequency_response;
 mod full_car;
+mod full_car_loop;
 mod half_car;
 mod interrupt;
 mod minimize;
@@ -55,6 +56,8 @@ mod _native {
     use crate::frequency_response::frequency_response;
     #[pymodule_export]
     use crate::full_car::{PyFullCar, full_car_variances};
+    #[pymodule_export]
+    use crate::full_car_loop::full_car_closed_loop_run;
     #[pymodule_export]
     use crate::half_car::{
         PyHalfCar, half_car_frequency_response, half_car_variances, half_car_variances_grad,

@@ -132,3 +132,25 @@ def test_full_car_parameters() -> None:
     assert d["ms"] == pytest.approx(2 * sa.HalfCar().to_dict()["ms"]) and d["ix"] == 500.0
     with pytest.raises(sa.ParameterError, match="seat_y"):
         sa.FullCar.from_half_car(sa.HalfCar(), seat_y=5.0)
+
+
+def test_full_car_closed_loop() -> None:
+    """The product at four corners against the passive dampers of equal road holding (60 s:
+    a short run, so only a loose bound; docs/full-car-closed-loop.md has 200 s and three seeds)."""
+    car = sa.FullCar.from_half_car(sa.HalfCar())
+    r = sa.full_car_closed_loop(car, "asphalt", 20.0, duration=60.0)
+    assert isinstance(r, sa.FullCarLoopResult)
+    assert r.comfort_gain > 0.05 and r.weighted_gain > 0.0
+    assert r.product["road_holding"] >= r.passive_match["road_holding"] or r.passive_match["beyond"]
+    assert len(r.product["load"]) == 4 and len(r.schedules["front"]) == 3
+    assert all(len(row) == 4 for row in r.schedules["rear"])
+    # the passive match simulated agrees with its exact seat RMS (a short run: 10 %)
+    assert abs(r.passive_match_run["seat_accel"] / r.passive_match["seat_accel"] - 1) < 0.10
+    with pytest.raises(sa.ParameterError, match="tracks"):
+        sa.full_car_closed_loop(car, "asphalt", 20.0, tracks="left", duration=30.0)
+    with pytest.raises(sa.SettingsError, match="duration"):
+        sa.full_car_closed_loop(car, "asphalt", 20.0, duration=1e5)
+    with pytest.raises(ValueError, match="duration"):
+        sa.full_car_closed_loop(car, "asphalt", 20.0, duration=10.0)
+    with pytest.raises(ValueError, match="speed"):
+        sa.full_car_closed_loop(car, "asphalt", -1.0, duration=30.0)

@@ -1,0 +1,120 @@
+//! `_native.full_car_closed_loop_run`: the product at the four corners of a full car against the
+//! passive dampers of equal road holding (`semiactive_design::full_car_loop`).
+
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use semiactive_design::DampingSettings;
+use semiactive_design::controller_design::DesignError;
+use semiactive_design::full_car_loop::{
+    FullCarLoopError, FullCarLoopOptions, FullCarRun, MAX_FULL_CAR_DURATION_S, axle_schedules,
+    full_car_closed_loop,
+};
+use semiactive_quartercar::full_car::TrackCoherence;
+use semiactive_quartercar::simulation::SimulationError;
+
+use crate::closed_loop::{PyDamper, sensors_of};
+use crate::errors::{ParameterError, SettingsError, damping_error, design_error, model_error};
+use crate::full_car::PyFullCar;
+use crate::road::PyRoad;
+
+fn run_dict<'py>(py: Python<'py>, r: &FullCarRun) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("seat_accel", r.seat_accel)?;
+    d.set_item("seat_weighted", r.seat_weighted)?;
+    d.set_item("heave_accel", r.heave_accel)?;
+    d.set_item("pitch_accel", r.pitch_accel)?;
+    d.set_item("roll_accel", r.roll_accel)?;
+    d.set_item("load", r.load)?;
+    d.set_item("rattle", r.rattle)?;
+    d.set_item("road_holding", r.road_holding)?;
+    d.set_item("rel_error", r.rel_error)?;
+    Ok(d)
+}
+
+/// The product (each axle's paper schedule for `damper` and its controller) at every corner of
+/// `car` on `road` at `speed` [m/s] for `duration` [s] (at most 3600), against the passive
+/// dampers per axle of equal road holding (dict: product, passive_match_run (simulated runs:
+/// seat_accel, seat_weighted, heave/pitch/roll_accel, load, rattle, road_holding, rel_error),
+/// passive_match (c_front, c_rear, seat_accel, road_holding, beyond), comfort_gain,
+/// weighted_gain, schedules (front and rear cells, (c1, c2) per road and band)).
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, damper, rel_displacement_noise_m, body_accelerometer, tracks="independent", duration=200.0, seed=1, rattle_space=0.091))]
+#[allow(clippy::too_many_arguments)]
+pub fn full_car_closed_loop_run<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyFullCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    damper: PyRef<'_, PyDamper>,
+    rel_displacement_noise_m: f64,
+    body_accelerometer: Option<(f64, f64)>,
+    tracks: &str,
+    duration: f64,
+    seed: u64,
+    rattle_space: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let coherence = match tracks {
+        "identical" => TrackCoherence::Identical,
+        "independent" => TrackCoherence::Independent,
+        other => {
+            return Err(ParameterError::new_err(format!(
+                "tracks must be \"identical\" or \"independent\", got {other:?}"
+            )));
+        }
+    };
+    if !(duration.is_finite() && duration <= MAX_FULL_CAR_DURATION_S) {
+        return Err(SettingsError::new_err(format!(
+            "duration must be finite and at most {MAX_FULL_CAR_DURATION_S} s, got {duration}"
+        )));
+    }
+    let sensors = sensors_of(rel_displacement_noise_m, body_accelerometer)?;
+    let options = FullCarLoopOptions { duration, seed, ..FullCarLoopOptions::default() };
+    let (car, road, damper) = (car.inner, road.inner, damper.inner);
+    let poll = crate::interrupt::SignalPoll::new();
+    let out = py.detach(|| {
+        let axles = axle_schedules(&car, rattle_space, &DampingSettings::default(), &damper)?;
+        let r = full_car_closed_loop(
+            &car,
+            &road,
+            speed,
+            coherence,
+            &axles.configs,
+            &damper,
+            &sensors,
+            (200.0, 6000.0),
+            &options,
+            &|| poll.poll(),
+        )?;
+        Ok::<_, FullCarLoopError>((axles, r))
+    });
+    let (axles, r) = match out {
+        Err(FullCarLoopError::Design(DesignError::Simulation(SimulationError::Interrupted))) => {
+            return Err(poll.take_error());
+        }
+        Err(FullCarLoopError::Design(e)) => return Err(design_error(e)),
+        Err(FullCarLoopError::Model(e)) => return Err(model_error(e)),
+        Err(FullCarLoopError::Damping(e)) => return Err(damping_error(e)),
+        Ok(v) => v,
+    };
+    py.check_signals()?;
+    let d = PyDict::new(py);
+    d.set_item("product", run_dict(py, &r.product)?)?;
+    d.set_item("passive_match_run", run_dict(py, &r.passive_match_run)?)?;
+    let m = PyDict::new(py);
+    m.set_item("c_front", r.passive_match.c_front)?;
+    m.set_item("c_rear", r.passive_match.c_rear)?;
+    m.set_item("seat_accel", r.passive_match.seat_accel)?;
+    m.set_item("road_holding", r.passive_match.road_holding)?;
+    m.set_item("beyond", r.passive_match.beyond)?;
+    d.set_item("passive_match", m)?;
+    d.set_item("comfort_gain", r.comfort_gain)?;
+    d.set_item("weighted_gain", r.weighted_gain)?;
+    let schedules = PyDict::new(py);
+    for (name, s) in ["front", "rear"].iter().zip(axles.schedules.iter()) {
+        let cells: Vec<Vec<(f64, f64)>> =
+            s.cells.iter().map(|row| row.iter().map(|c| (c.c1, c.c2)).collect()).collect();
+        schedules.set_item(*name, cells)?;
+    }
+    d.set_item("schedules", schedules)?;
+    Ok(d)
+}
