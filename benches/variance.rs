@@ -10,7 +10,8 @@ use semiactive::quartercar::comfort::{
     Weighting, weighted_accel_variance, weighted_accel_variance_gradient,
 };
 use semiactive::quartercar::full_car::{
-    FullCar, TrackCoherence, full_car_variance_gradients, full_car_variances,
+    FullCar, TrackCoherence, full_car_band_variance_gradients, full_car_band_variances,
+    full_car_variance_gradients, full_car_variances,
 };
 use semiactive::quartercar::half_car::{
     HalfCar, half_car_band_variances, half_car_variance_gradients, half_car_variances,
@@ -167,6 +168,33 @@ fn benches(c: &mut Criterion) {
                 &road,
                 TrackCoherence::Independent,
                 black_box(speed),
+            )
+            .unwrap()
+        })
+    });
+    let band48 = Band::new(4.0, 8.0).unwrap();
+    g.bench_function("full car, 12 variances 4-8 Hz with the 8 gradients (quadrature)", |b| {
+        b.iter(|| {
+            full_car_band_variance_gradients(
+                &full,
+                &corners,
+                &road,
+                TrackCoherence::Independent,
+                black_box(speed),
+                band48,
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("full car, 12 variances 4-8 Hz (quadrature)", |b| {
+        b.iter(|| {
+            full_car_band_variances(
+                &full,
+                &corners,
+                &road,
+                TrackCoherence::Independent,
+                black_box(speed),
+                band48,
             )
             .unwrap()
         })

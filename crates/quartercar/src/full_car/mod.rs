@@ -3,9 +3,14 @@
 //! wheels on the front wheels' paths delayed by the wheelbase over the speed (`docs/model.md`
 //! §15).
 
+mod band;
 mod mechanics;
 mod model;
 
+pub use band::{
+    FULL_CAR_BAND_ACCEPT, FULL_CAR_BAND_GRADIENT_ACCEPT, full_car_band_variance_gradients,
+    full_car_band_variances,
+};
 pub use mechanics::{FULL_CAR_STATES, FullCarMechanics, FullCarState};
 pub use model::{
     Corner, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence,

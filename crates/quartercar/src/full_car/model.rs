@@ -30,7 +30,7 @@ use crate::state_space::DelayedCovariance;
 
 /// All states: heave, pitch, roll, the four wheels and their velocities (14), and the four road
 /// states `[c_f, d_f, c_r, d_r]`.
-const STATES: usize = 18;
+pub(crate) const STATES: usize = 18;
 
 /// A corner of the car.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -271,7 +271,7 @@ pub fn system(
 
 /// [`system`] with the corners' `(c1, c2)` unchecked (the system is linear in them: the
 /// gradients use unit and zero coefficients).
-fn system_raw(
+pub(crate) fn system_raw(
     car: &FullCar,
     dampers: [(f64, f64); 4],
     coherence: TrackCoherence,
@@ -394,7 +394,15 @@ pub fn full_car_variances(
 }
 
 impl FullCarVariances {
-    fn from_slice(v: &[f64]) -> Self {
+    /// The twelve values in output order (heave, pitch, roll, seat, 4 travels, 4 loads).
+    pub fn to_vec(&self) -> Vec<f64> {
+        let mut v = vec![self.heave_accel, self.pitch_accel, self.roll_accel, self.seat_accel];
+        v.extend_from_slice(&self.rattle);
+        v.extend_from_slice(&self.dynamic_load);
+        v
+    }
+
+    pub(crate) fn from_slice(v: &[f64]) -> Self {
         Self {
             heave_accel: v[0],
             pitch_accel: v[1],
@@ -404,6 +412,18 @@ impl FullCarVariances {
             dynamic_load: [v[8], v[9], v[10], v[11]],
         }
     }
+}
+
+/// The corners' coefficients with coefficient `j` (`[c1_fl, c2_fl, c1_fr, ...]`) at 1 and the
+/// others at 0.
+pub(crate) fn unit_coefficient(j: usize) -> [(f64, f64); 4] {
+    let mut u = [(0.0, 0.0); 4];
+    if j.is_multiple_of(2) {
+        u[j / 2].0 = 1.0;
+    } else {
+        u[j / 2].1 = 1.0;
+    }
+    u
 }
 
 /// The variances of [`full_car_variances`] and their exact derivatives with respect to the eight
@@ -427,13 +447,7 @@ pub fn full_car_variance_gradients(
     let values: Vec<f64> = s.rows.iter().map(|r| cov.variance(r)).collect();
     let mut grads = [FullCarVariances::from_slice(&[0.0; 12]); 8];
     for (j, grad) in grads.iter_mut().enumerate() {
-        let mut unit = [(0.0, 0.0); 4];
-        if j % 2 == 0 {
-            unit[j / 2].0 = 1.0;
-        } else {
-            unit[j / 2].1 = 1.0;
-        }
-        let dir = system_raw(car, unit, coherence, road, speed);
+        let dir = system_raw(car, unit_coefficient(j), coherence, road, speed);
         let dp = cov.derivative(&(&dir.a - &zero.a))?;
         let g: Vec<f64> = s
             .rows

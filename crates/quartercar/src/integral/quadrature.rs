@@ -144,6 +144,137 @@ pub(crate) fn gauss_kronrod_adaptive<T: Scalar>(
     Quadrature { value, truncation, rounding }
 }
 
+/// An adaptive quadrature of a vector of integrands on shared nodes.
+#[derive(Debug, Clone)]
+pub(crate) struct ManyQuadrature {
+    /// The estimates of the integrals.
+    pub value: Vec<f64>,
+    /// Their summed Gauss-Kronrod error estimates.
+    pub truncation: Vec<f64>,
+    /// The integrals of the integrands' rounding bounds, plus the sum's own rounding.
+    pub rounding: Vec<f64>,
+}
+
+/// One 21-point Kronrod estimate per component of `f` on `[a, b]`: `(values, errors, roundings)`.
+fn kronrod21_many(
+    f: &impl Fn(f64, &mut [f64], &mut [f64]),
+    n: usize,
+    a: f64,
+    b: f64,
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let c = 0.5 * (a + b);
+    let h = 0.5 * (b - a);
+    let (mut k, mut g, mut r) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut f1, mut f2) = (vec![0.0; n], vec![0.0; n]);
+    let (mut r1, mut r2) = (vec![0.0; n], vec![0.0; n]);
+    f(c, &mut f1, &mut r1);
+    for i in 0..n {
+        k[i] = f1[i] * WGK[10];
+        r[i] = r1[i] * WGK[10];
+    }
+    for j in 0..10 {
+        let x = h * XGK[j];
+        f(c - x, &mut f1, &mut r1);
+        f(c + x, &mut f2, &mut r2);
+        for i in 0..n {
+            let pair = f1[i] + f2[i];
+            k[i] += pair * WGK[j];
+            r[i] += (r1[i] + r2[i]) * WGK[j];
+            if j % 2 == 1 {
+                g[i] += pair * WG[j / 2];
+            }
+        }
+    }
+    let err = (0..n).map(|i| ((k[i] - g[i]) * h).abs()).collect();
+    (k.iter().map(|x| x * h).collect(), err, r.iter().map(|x| x * h.abs()).collect())
+}
+
+/// `int_a^b f_i(x) dx` for the `n` components of `f` (which writes their values and rounding
+/// bounds into its slices) on shared nodes: split at `breaks`, then the subinterval whose error
+/// estimate is largest against its component's tolerance (`rel_tol` of that component's
+/// integral; only the first `steer` components steer, the rest are integrated on their nodes)
+/// is bisected until every steering component meets its tolerance or [`MAX_INTERVALS`] is
+/// reached.
+pub(crate) fn gauss_kronrod_adaptive_many(
+    f: impl Fn(f64, &mut [f64], &mut [f64]),
+    n: usize,
+    steer: usize,
+    (a, b): (f64, f64),
+    breaks: &[f64],
+    rel_tol: f64,
+) -> ManyQuadrature {
+    let steer = steer.min(n);
+    let mut cuts: Vec<f64> = core::iter::once(a)
+        .chain(breaks.iter().copied().filter(|&x| x > a && x < b))
+        .chain(core::iter::once(b))
+        .collect();
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    type Part = (f64, f64, Vec<f64>, Vec<f64>, Vec<f64>);
+    let mut parts: Vec<Part> = cuts
+        .windows(2)
+        .map(|w| {
+            let (v, e, r) = kronrod21_many(&f, n, w[0], w[1]);
+            (w[0], w[1], v, e, r)
+        })
+        .collect();
+    while parts.len() < MAX_INTERVALS {
+        // a component's tolerance: rel_tol of its integral, but never below its rounding
+        let tol: Vec<f64> = (0..steer)
+            .map(|i| {
+                let v = parts.iter().map(|p| p.2[i]).sum::<f64>().abs();
+                let r: f64 = parts.iter().map(|p| p.4[i]).sum();
+                (rel_tol * v).max(r)
+            })
+            .collect();
+        let ratio = |p: &Part| {
+            (0..steer).map(|i| p.3[i] / tol[i].max(f64::MIN_POSITIVE)).fold(0.0, f64::max)
+        };
+        let done = (0..steer).all(|i| {
+            let e: f64 = parts.iter().map(|p| p.3[i]).sum();
+            e <= tol[i] || e == 0.0
+        });
+        if done {
+            break;
+        }
+        let worst = parts
+            .iter()
+            .enumerate()
+            .max_by(|x, y| ratio(x.1).total_cmp(&ratio(y.1)))
+            .map_or(0, |(i, _)| i);
+        let (lo, hi) = (parts[worst].0, parts[worst].1);
+        let mid = 0.5 * (lo + hi);
+        if !(mid > lo && mid < hi) {
+            break; // interval at machine resolution
+        }
+        let (v1, e1, r1) = kronrod21_many(&f, n, lo, mid);
+        let (v2, e2, r2) = kronrod21_many(&f, n, mid, hi);
+        parts[worst] = (lo, mid, v1, e1, r1);
+        parts.push((mid, hi, v2, e2, r2));
+    }
+    let count = parts.len() as f64;
+    let sum = |i: usize, k: usize| -> f64 {
+        parts
+            .iter()
+            .map(|p| match k {
+                2 => p.2[i],
+                3 => p.3[i],
+                _ => p.4[i],
+            })
+            .sum()
+    };
+    ManyQuadrature {
+        value: (0..n).map(|i| sum(i, 2)).collect(),
+        truncation: (0..n).map(|i| sum(i, 3)).collect(),
+        rounding: (0..n)
+            .map(|i| {
+                let abs: f64 = parts.iter().map(|p| p.2[i].abs()).sum();
+                sum(i, 4) + f64::EPSILON * count * abs
+            })
+            .collect(),
+    }
+}
+
 /// Relative error bound above which [`band_integral_by_quadrature`] and the variances' fallback
 /// report [`ModelError::InaccurateBand`] instead of a value.
 pub(crate) const QUADRATURE_ACCEPT: f64 = 3e-10;

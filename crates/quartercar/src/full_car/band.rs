@@ -1,0 +1,429 @@
+//! The full car's band-limited variances and their exact gradients (`docs/model.md` §15.3).
+//!
+//! With the 18-state system of [`system`] (the road profiles' filters included) and the noise
+//! sources `(B_f, B_r)` (the rear axle `tau` later), each output's response to source `s` is
+//! `y_l(jw) = C_l (jw - A)^{-1} (B_f + B_r e^{-j w tau})` and its variance over `[w1, w2]` is
+//! `(1 / pi) int_{w1}^{w2} sum_s |y_l|^2 dw`: not rational (the delay), so adaptive
+//! Gauss-Kronrod quadrature of all twelve outputs on shared nodes (one 7 x 7 complex LU per
+//! node, [`Resolvent`]), split at the car's resonances, with its error bound (truncation estimate plus the
+//! integrand's rounding bound) checked against [`FULL_CAR_BAND_ACCEPT`]; an open band
+//! `[w1, inf)` is integrated on `t in [0, 1)` with `w = w1 + W t / (1 - t)` (`W` the largest
+//! pole modulus). An output whose value is below its rounding bound is zero by structure (the
+//! roll of a symmetric car on identical paths) and is reported as 0.
+//!
+//! The gradient in coefficient `c_j` (`A = A_0 + sum_j c_j A_j`, `C_l = C_l0 + sum_j c_j C_lj`)
+//! differentiates the integrand exactly: `dy_l = C_l G A_j G b + C_lj G b`, `G = (jw - A)^{-1}`.
+//! Each `A_j` is of rank one, `A_j = u_j v_j^T` (the corner's force direction times its velocity
+//! combination), so `G A_j G b = (G u_j)(v_j^T G b)`: the four corners' `G u` and the two
+//! sources' `G b` are all the solves a node needs, on the same LU; the gradients are integrated
+//! on the values' nodes and their error bounds checked too.
+
+use nalgebra::{Complex, SMatrix, SVector};
+
+use super::model::{
+    FullCar, FullCarVariances, STATES, TrackCoherence, full_car_variance_gradients,
+    full_car_variances, system_raw, unit_coefficient,
+};
+use crate::band::Band;
+use crate::damping::Damping;
+use crate::error::{ModelError, positive};
+use crate::integral::{ManyQuadrature, gauss_kronrod_adaptive_many, inaccurate, resonance_breaks};
+use crate::road::Road;
+
+/// Relative error bound of a band variance (truncation estimate plus rounding, over the value)
+/// above which it is an error ([`ModelError::InaccurateBand`]).
+pub const FULL_CAR_BAND_ACCEPT: f64 = 1e-9;
+
+/// Error bound of a band gradient, relative to `|gradient| + variance / 1 kNs/m` (the
+/// gradient's size, or what a change of 1 kNs/m would be against the value when it is near 0),
+/// above which it is an error.
+pub const FULL_CAR_BAND_GRADIENT_ACCEPT: f64 = 1e-7;
+
+/// Relative rounding allowance for one evaluation of the integrand (an 18 x 18 complex LU:
+/// `1e3 x 324 eps` for a condition number up to 1e3; an allowance, not a proven bound).
+const INTEGRAND_ROUNDING: f64 = 7.2e-11;
+
+/// The adaptive rule's target, a tenth of [`FULL_CAR_BAND_ACCEPT`] (its error estimate is
+/// checked against the acceptance afterwards).
+const QUADRATURE_TOL: f64 = 1e-10;
+
+const OUTPUTS: usize = 12;
+const COEFFICIENTS: usize = 8;
+
+type Cx = Complex<f64>;
+type Real18 = SMatrix<f64, STATES, STATES>;
+type Vec18 = SVector<f64, STATES>;
+
+/// A coefficient's direction: `A_j = scale u_k v^T` (`u_k` one of the shared force directions)
+/// and its output rows `C_lj`.
+struct Direction {
+    u: usize,
+    scale: f64,
+    v: Vec18,
+    rows: [Vec18; OUTPUTS],
+    /// `C_lj = mu_l v^T` where it is so (`Some(mu_l)`: the accelerations depend on the
+    /// coefficient through the corner's force alone; `Some(0)` for the other outputs), `None`
+    /// where `C_lj` is another row.
+    along_v: [Option<f64>; OUTPUTS],
+}
+
+/// What every node reuses.
+struct FrequencySystem {
+    a: Real18,
+    /// `A`'s velocity rows over the positions and the velocities, and over the road states.
+    a_vx: SMatrix<f64, 7, 7>,
+    a_vv: SMatrix<f64, 7, 7>,
+    a_vr: SMatrix<f64, 7, 4>,
+    /// The road filters' poles (`A`'s road block is diagonal).
+    road_poles: [f64; 4],
+    sources: Vec<(Vec18, Vec18)>,
+    tau: f64,
+    rows: [Vec18; OUTPUTS],
+    /// Distinct force directions `u` (one per corner).
+    us: Vec<Vec18>,
+    dirs: Vec<Direction>,
+}
+
+fn rows_of(v: &[nalgebra::DVector<f64>]) -> [Vec18; OUTPUTS] {
+    core::array::from_fn(|l| Vec18::from_iterator(v[l].iter().copied()))
+}
+
+/// `m = u v^T` with `v` the largest row of `m` (`None` if `m` is not of rank one).
+fn rank_one(m: &Real18) -> Option<(Vec18, Vec18)> {
+    let r = (0..STATES).max_by(|&x, &y| m.row(x).amax().total_cmp(&m.row(y).amax()))?;
+    let v: Vec18 = m.row(r).transpose();
+    let c = v.iamax();
+    if v[c] == 0.0 {
+        return None;
+    }
+    let u: Vec18 = m.column(c) / v[c];
+    ((m - u * v.transpose()).amax() <= 1e-12 * m.amax()).then_some((u, v))
+}
+
+/// `(jw - A)^{-1}` at one frequency by the structure of `A`: with `x' = v` for the positions,
+/// `(jw - A) [x; v; r] = [b_x; b_v; b_r]` gives `r_k = b_r,k / (jw - a_k)` (the road filters),
+/// `(-w^2 - jw A_vv - A_vx) x = b_v + A_vr r + (jw - A_vv) b_x` and `v = jw x - b_x`: one 7 x 7
+/// complex LU instead of 18 x 18.
+struct Resolvent {
+    w: f64,
+    lu: nalgebra::LU<Cx, nalgebra::Const<7>, nalgebra::Const<7>>,
+}
+
+impl Resolvent {
+    fn new(sys: &FrequencySystem, w: f64) -> Self {
+        let jw = Cx::new(0.0, w);
+        let k = SMatrix::<Cx, 7, 7>::from_fn(|i, j| {
+            let diag = if i == j { Cx::new(-w * w, 0.0) } else { Cx::new(0.0, 0.0) };
+            diag - jw * sys.a_vv[(i, j)] - Cx::new(sys.a_vx[(i, j)], 0.0)
+        });
+        Self { w, lu: k.lu() }
+    }
+
+    fn solve(&self, sys: &FrequencySystem, b: &SVector<Cx, STATES>) -> Option<SVector<Cx, STATES>> {
+        let jw = Cx::new(0.0, self.w);
+        let r: [Cx; 4] = core::array::from_fn(|k| b[14 + k] / (jw - sys.road_poles[k]));
+        let bx = b.fixed_rows::<7>(0);
+        let rhs = SVector::<Cx, 7>::from_fn(|i, _| {
+            let road: Cx = (0..4).map(|k| r[k] * sys.a_vr[(i, k)]).sum();
+            let vv: Cx = (0..7).map(|j| bx[j] * sys.a_vv[(i, j)]).sum();
+            b[7 + i] + road + jw * bx[i] - vv
+        });
+        let x = self.lu.solve(&rhs)?;
+        let mut g = SVector::<Cx, STATES>::zeros();
+        for i in 0..7 {
+            g[i] = x[i];
+            g[7 + i] = jw * x[i] - bx[i];
+        }
+        for k in 0..4 {
+            g[14 + k] = r[k];
+        }
+        g.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(g)
+    }
+}
+
+impl FrequencySystem {
+    fn new(
+        car: &FullCar,
+        dampers: &[Damping; 4],
+        coherence: TrackCoherence,
+        road: &Road,
+        speed: f64,
+        gradients: bool,
+    ) -> Result<Self, ModelError> {
+        let s = system_raw(car, dampers.map(|d| (d.c1(), d.c2())), coherence, road, speed);
+        let a = Real18::from_iterator(s.a.iter().copied());
+        let sources = s
+            .sources
+            .iter()
+            .map(|(f, r)| {
+                (Vec18::from_iterator(f.iter().copied()), Vec18::from_iterator(r.iter().copied()))
+            })
+            .collect();
+        // the structure the resolvent uses: x' = v for the 7 positions, the road filters
+        // diagonal and driven by nothing mechanical
+        let structured = (0..7)
+            .all(|i| (0..STATES).all(|j| a[(i, j)] == if j == i + 7 { 1.0 } else { 0.0 }))
+            && (14..STATES).all(|i| (0..STATES).all(|j| j == i || a[(i, j)] == 0.0));
+        if !structured {
+            return Err(ModelError::Unstable { detail: "the full car's system is not structured" });
+        }
+        let mut out = Self {
+            a_vx: a.fixed_view::<7, 7>(7, 0).into_owned(),
+            a_vv: a.fixed_view::<7, 7>(7, 7).into_owned(),
+            a_vr: a.fixed_view::<7, 4>(7, 14).into_owned(),
+            road_poles: core::array::from_fn(|k| a[(14 + k, 14 + k)]),
+            a,
+            sources,
+            tau: s.delay,
+            rows: rows_of(&s.rows),
+            us: Vec::new(),
+            dirs: Vec::new(),
+        };
+        if gradients {
+            let zero = system_raw(car, [(0.0, 0.0); 4], coherence, road, speed);
+            let a0 = Real18::from_iterator(zero.a.iter().copied());
+            let r0 = rows_of(&zero.rows);
+            for j in 0..COEFFICIENTS {
+                let d = system_raw(car, unit_coefficient(j), coherence, road, speed);
+                let aj = Real18::from_iterator(d.a.iter().copied()) - a0;
+                let (u, v) = rank_one(&aj).ok_or(ModelError::Unstable {
+                    detail: "a coefficient's direction is not of rank one",
+                })?;
+                let rj = rows_of(&d.rows);
+                let rows = core::array::from_fn(|l| rj[l] - r0[l]);
+                let shared = out.us.iter().position(|w| {
+                    let s = u.dot(w) / w.dot(w);
+                    (u - w * s).amax() <= 1e-12 * u.amax()
+                });
+                let (k, scale) = match shared {
+                    Some(k) => (k, u.dot(&out.us[k]) / out.us[k].dot(&out.us[k])),
+                    None => {
+                        out.us.push(u);
+                        (out.us.len() - 1, 1.0)
+                    }
+                };
+                let along_v = core::array::from_fn(|l: usize| {
+                    let r: &Vec18 = &rows[l];
+                    let mu = r.dot(&v) / v.dot(&v);
+                    ((r - v * mu).amax() <= 1e-12 * r.amax()).then_some(mu)
+                });
+                out.dirs.push(Direction { u: k, scale, v, rows, along_v });
+            }
+        }
+        Ok(out)
+    }
+
+    /// The integrand at `w` `rad/s` into `out`: the twelve `(1/pi) sum_s |y_l|^2`, then (with
+    /// gradients) their derivatives, coefficient-major (`out[12 + 12 j + l]`); and into `round`
+    /// allowances for their rounding errors: `k |y_l|^2` (`k` the LU's relative accuracy, as the
+    /// half car's) plus `(k S)^2` with `S = sum_i |C_li| |g_i|` the size of the terms of `y_l`
+    /// (an output that is zero by structure, the roll on identical paths, has a value below
+    /// it). NaN if singular.
+    fn integrand(&self, w: f64, out: &mut [f64], round: &mut [f64]) {
+        out.iter_mut().for_each(|x| *x = 0.0);
+        round.iter_mut().for_each(|x| *x = 0.0);
+        let fail = |out: &mut [f64]| out.iter_mut().for_each(|x| *x = f64::NAN);
+        let lu = Resolvent::new(self, w);
+        let inv_pi = 1.0 / core::f64::consts::PI;
+        let k = INTEGRAND_ROUNDING;
+        let gu: Vec<SVector<Cx, STATES>> =
+            self.us.iter().filter_map(|u| lu.solve(self, &u.map(|x| Cx::new(x, 0.0)))).collect();
+        if gu.len() != self.us.len() {
+            return fail(out);
+        }
+        let delay = Cx::new(0.0, -w * self.tau).exp();
+        let dot = |r: &Vec18, g: &SVector<Cx, STATES>| -> Cx {
+            r.iter().zip(g.iter()).map(|(a, b)| b * *a).sum()
+        };
+        // |re| + |im| bounds the modulus within sqrt 2 (and costs no hypot)
+        let size = |r: &Vec18, g: &SVector<Cx, STATES>| -> f64 {
+            r.iter().zip(g.iter()).map(|(a, b)| a.abs() * (b.re.abs() + b.im.abs())).sum()
+        };
+        let modulus = |z: Cx| z.norm_sqr().sqrt();
+        // C_l G u_k and its size, shared by the sources and the coefficients of a corner
+        let c_gu: Vec<Vec<(Cx, f64)>> = self
+            .rows
+            .iter()
+            .map(|r| gu.iter().map(|g| (dot(r, g), size(r, g))).collect())
+            .collect();
+        for (bf, br) in &self.sources {
+            let b: SVector<Cx, STATES> =
+                bf.map(|x| Cx::new(x, 0.0)) + br.map(|x| Cx::new(x, 0.0)) * delay;
+            let Some(g) = lu.solve(self, &b) else {
+                return fail(out);
+            };
+            let y: [Cx; OUTPUTS] = core::array::from_fn(|l| dot(&self.rows[l], &g));
+            let sz: [f64; OUTPUTS] = core::array::from_fn(|l| size(&self.rows[l], &g));
+            for l in 0..OUTPUTS {
+                out[l] += y[l].norm_sqr() * inv_pi;
+                round[l] += (k * y[l].norm_sqr() + (k * sz[l]).powi(2)) * inv_pi;
+            }
+            for (j, d) in self.dirs.iter().enumerate() {
+                // G A_j g = scale (G u) (v^T g); C_lj g = mu_l (v^T g) where C_lj = mu_l v^T
+                let vg0 = dot(&d.v, &g);
+                let vs0 = size(&d.v, &g);
+                let vg = vg0 * d.scale;
+                for l in 0..OUTPUTS {
+                    let (cu, su) = c_gu[l][d.u];
+                    let (mut dy, mut dsz) = (cu * vg, su * modulus(vg));
+                    match d.along_v[l] {
+                        Some(mu) => {
+                            dy += vg0 * mu;
+                            dsz += mu.abs() * vs0;
+                        }
+                        None => {
+                            dy += dot(&d.rows[l], &g);
+                            dsz += size(&d.rows[l], &g);
+                        }
+                    }
+                    let at = OUTPUTS + OUTPUTS * j + l;
+                    out[at] += 2.0 * (y[l].conj() * dy).re * inv_pi;
+                    round[at] += 2.0 * k * (modulus(y[l]) * modulus(dy) + k * sz[l] * dsz) * inv_pi;
+                }
+            }
+        }
+    }
+
+    /// The largest pole modulus `rad/s` (the scale of the open band's map).
+    fn largest_pole(&self) -> f64 {
+        self.a.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max)
+    }
+
+    fn breaks(&self) -> Result<Vec<f64>, ModelError> {
+        let poles: Vec<Cx> = self.a.complex_eigenvalues().iter().copied().collect();
+        if poles.iter().all(|l| l.re < 0.0 && l.re.is_finite()) {
+            Ok(resonance_breaks(&poles))
+        } else {
+            Err(ModelError::Unstable { detail: "the full car's closed loop is not stable" })
+        }
+    }
+}
+
+/// The band variances and, with `gradients`, their derivatives.
+fn band_values(
+    car: &FullCar,
+    dampers: &[Damping; 4],
+    road: &Road,
+    coherence: TrackCoherence,
+    speed: f64,
+    band: Band,
+    gradients: bool,
+) -> Result<(FullCarVariances, Option<[FullCarVariances; 8]>), ModelError> {
+    let speed = positive("speed", speed)?;
+    let exact = |grads: bool| -> Result<(Vec<f64>, Vec<f64>), ModelError> {
+        if grads {
+            let (v, g) = full_car_variance_gradients(car, dampers, road, coherence, speed)?;
+            Ok((v.to_vec(), g.iter().flat_map(FullCarVariances::to_vec).collect()))
+        } else {
+            Ok((full_car_variances(car, dampers, road, coherence, speed)?.to_vec(), Vec::new()))
+        }
+    };
+    let (w1, w2) = (band.w1(), band.w2());
+    let n = if gradients { OUTPUTS * (1 + COEFFICIENTS) } else { OUTPUTS };
+    let (values, grads) = if band.is_full() {
+        exact(gradients)?
+    } else {
+        let sys = FrequencySystem::new(car, dampers, coherence, road, speed, gradients)?;
+        let breaks = sys.breaks()?;
+        let q = if !w2.is_finite() {
+            // [w1, inf) by w = w1 + W t / (1 - t), t in [0, 1): the integrand decays at least
+            // as w^-2, so the mapped one stays bounded at t = 1
+            let big = sys.largest_pole().max(w1).max(1.0);
+            let at = |t: f64| w1 + big * t / (1.0 - t);
+            let mapped: Vec<f64> =
+                breaks.iter().filter(|&&x| x > w1).map(|&x| (x - w1) / (x - w1 + big)).collect();
+            gauss_kronrod_adaptive_many(
+                |t, out, round| {
+                    sys.integrand(at(t), out, round);
+                    let jac = big / ((1.0 - t) * (1.0 - t));
+                    out.iter_mut().chain(round.iter_mut()).for_each(|x| *x *= jac);
+                },
+                n,
+                OUTPUTS,
+                (0.0, 1.0),
+                &mapped,
+                QUADRATURE_TOL,
+            )
+        } else if w2 > w1 {
+            gauss_kronrod_adaptive_many(
+                |w, out, round| sys.integrand(w, out, round),
+                n,
+                OUTPUTS,
+                (w1, w2),
+                &breaks,
+                QUADRATURE_TOL,
+            )
+        } else {
+            let zero = vec![0.0; n];
+            ManyQuadrature { value: zero.clone(), truncation: zero.clone(), rounding: zero }
+        };
+        let mut v = q.value.clone();
+        for l in 0..OUTPUTS {
+            let (value, t, r) = (v[l], q.truncation[l], q.rounding[l]);
+            if value.abs() <= r && t <= r {
+                // zero within the round-off of its terms (e.g. the roll on identical paths)
+                for j in (l..n).step_by(OUTPUTS) {
+                    v[j] = 0.0;
+                }
+                continue;
+            }
+            if !(value.is_finite() && value > 0.0 && t + r <= FULL_CAR_BAND_ACCEPT * value) {
+                return Err(inaccurate(w1, w2, (t + r) / value.abs()));
+            }
+        }
+        for j in OUTPUTS..n {
+            let (g, bound, value) = (v[j], q.truncation[j] + q.rounding[j], v[j % OUTPUTS]);
+            if value == 0.0 {
+                continue;
+            }
+            let scale = g.abs() + value / 1000.0;
+            if !(g.is_finite() && bound <= FULL_CAR_BAND_GRADIENT_ACCEPT * scale) {
+                return Err(inaccurate(w1, w2, bound / scale));
+            }
+        }
+        let grads = v.split_off(OUTPUTS);
+        (v, grads)
+    };
+    let values = FullCarVariances::from_slice(&values);
+    let grads = gradients.then(|| {
+        core::array::from_fn(|j| {
+            FullCarVariances::from_slice(&grads[OUTPUTS * j..OUTPUTS * (j + 1)])
+        })
+    });
+    Ok((values, grads))
+}
+
+/// The variances of the full car's twelve outputs over `band` (the exact full-band values for
+/// the whole axis), as [`full_car_variances`] otherwise.
+///
+/// # Errors
+/// As [`full_car_variances`]; [`ModelError::InaccurateBand`] if an output's quadrature error
+/// bound exceeds [`FULL_CAR_BAND_ACCEPT`] of its value.
+pub fn full_car_band_variances(
+    car: &FullCar,
+    dampers: &[Damping; 4],
+    road: &Road,
+    coherence: TrackCoherence,
+    speed: f64,
+    band: Band,
+) -> Result<FullCarVariances, ModelError> {
+    band_values(car, dampers, road, coherence, speed, band, false).map(|(v, _)| v)
+}
+
+/// [`full_car_band_variances`] and their exact derivatives in the eight corner coefficients
+/// (`[c1_fl, c2_fl, c1_fr, ...]`, as [`full_car_variance_gradients`]).
+///
+/// # Errors
+/// As [`full_car_band_variances`]; [`ModelError::InaccurateBand`] also if a gradient's error
+/// bound exceeds [`FULL_CAR_BAND_GRADIENT_ACCEPT`] of its scale.
+pub fn full_car_band_variance_gradients(
+    car: &FullCar,
+    dampers: &[Damping; 4],
+    road: &Road,
+    coherence: TrackCoherence,
+    speed: f64,
+    band: Band,
+) -> Result<(FullCarVariances, [FullCarVariances; 8]), ModelError> {
+    let (v, g) = band_values(car, dampers, road, coherence, speed, band, true)?;
+    g.map(|g| (v, g)).ok_or(ModelError::Unstable { detail: "no gradients" })
+}

@@ -1,0 +1,226 @@
+//! The full car's band-limited variances and gradients: the paper's bands add up to the exact
+//! full band (values and gradients); on identical paths a symmetric car gives its half car's
+//! band variances; an independent fixed-grid quadrature agrees to 1e-10; the gradients match
+//! central differences of the band values; a bad speed is an error.
+
+use semiactive_quartercar::full_car::{
+    FullCar, FullCarVariances, TrackCoherence, full_car_band_variance_gradients,
+    full_car_band_variances, full_car_variances, system,
+};
+use semiactive_quartercar::half_car::{HalfCar, HalfCarOutput, half_car_band_variances};
+use semiactive_quartercar::{Band, Damping, Road};
+
+fn car() -> (HalfCar, FullCar) {
+    let half = HalfCar::paper_axles();
+    (half, FullCar::from_half_car(&half, 450.0, 1.5, 1.48, 0.35).unwrap())
+}
+
+fn dampers(c: &[f64; 8]) -> [Damping; 4] {
+    [0, 1, 2, 3].map(|k| Damping::new(c[2 * k], c[2 * k + 1]).unwrap())
+}
+
+const C: [f64; 8] = [800.0, 2500.0, 700.0, 2300.0, 1100.0, 1200.0, 1000.0, 1300.0];
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn paper_bands_add_up_to_the_full_band() {
+    let (_, full) = car();
+    for (road, speed, coh) in [
+        (Road::concrete(), 20.0, TrackCoherence::Independent),
+        (Road::rough(), 15.0, TrackCoherence::Identical),
+    ] {
+        let exact = full_car_variances(&full, &dampers(&C), &road, coh, speed).unwrap().to_vec();
+        let mut sum = [0.0; 12];
+        for band in Band::PAPER {
+            let v = full_car_band_variances(&full, &dampers(&C), &road, coh, speed, band).unwrap();
+            for (s, x) in sum.iter_mut().zip(v.to_vec()) {
+                *s += x;
+            }
+        }
+        for (i, (s, e)) in sum.iter().zip(&exact).enumerate() {
+            // the roll of identical paths is 0 both ways
+            if *e == 0.0 {
+                assert!(s.abs() < 1e-15, "output {i}: {s}");
+            } else {
+                assert!(rel(*s, *e) < 1e-8, "output {i}: {s} vs {e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn identical_paths_give_the_half_cars_band_variances() {
+    let (half, full) = car();
+    let (df, dr) = (Damping::new(800.0, 2500.0).unwrap(), Damping::new(1100.0, 1200.0).unwrap());
+    let road = Road::asphalt();
+    for band in Band::PAPER {
+        let v = full_car_band_variances(
+            &full,
+            &[df, df, dr, dr],
+            &road,
+            TrackCoherence::Identical,
+            20.0,
+            band,
+        )
+        .unwrap();
+        let h = half_car_band_variances(&half, df, dr, &road, 20.0, band).unwrap();
+        let pairs = [
+            (v.heave_accel, h.get(HalfCarOutput::HeaveAccel)),
+            (v.pitch_accel, h.get(HalfCarOutput::PitchAccel)),
+            (v.rattle[0], h.get(HalfCarOutput::FrontRattle)),
+            (v.rattle[3], h.get(HalfCarOutput::RearRattle)),
+            (v.dynamic_load[1], h.get(HalfCarOutput::FrontDynamicLoad)),
+            (v.dynamic_load[2], h.get(HalfCarOutput::RearDynamicLoad)),
+        ];
+        for (i, (a, b)) in pairs.iter().enumerate() {
+            assert!(rel(*a, *b) < 1e-8, "{band:?} #{i}: {a} vs {b}");
+        }
+        assert_eq!(v.roll_accel, 0.0);
+    }
+}
+
+/// An independent check: a composite Gauss-Legendre rule (20 points on each of 4000 equal
+/// panels of 4-8 Hz) on the frequency response built here from the public system matrices.
+#[test]
+fn agrees_with_a_fixed_grid_quadrature() {
+    use nalgebra::{Complex, DMatrix, DVector};
+    let (_, full) = car();
+    let (road, speed, coh) = (Road::concrete(), 20.0, TrackCoherence::Independent);
+    let band = Band::new(4.0, 8.0).unwrap();
+    let v = full_car_band_variances(&full, &dampers(&C), &road, coh, speed, band).unwrap().to_vec();
+    let s = system(&full, &dampers(&C), coh, &road, speed);
+    let n = 18;
+    let integrand = |w: f64| -> Vec<f64> {
+        let mut m = DMatrix::<Complex<f64>>::from_fn(n, n, |i, j| Complex::new(-s.a[(i, j)], 0.0));
+        for i in 0..n {
+            m[(i, i)] += Complex::new(0.0, w);
+        }
+        let lu = m.lu();
+        let delay = Complex::new(0.0, -w * s.delay).exp();
+        let mut out = vec![0.0; 12];
+        for (bf, br) in &s.sources {
+            let b = DVector::from_fn(n, |i, _| Complex::new(bf[i], 0.0) + delay * br[i]);
+            let g = lu.solve(&b).unwrap();
+            for (l, r) in s.rows.iter().enumerate() {
+                let y: Complex<f64> = (0..n).map(|i| g[i] * r[i]).sum();
+                out[l] += y.norm_sqr() / core::f64::consts::PI;
+            }
+        }
+        out
+    };
+    // 20-point Gauss-Legendre nodes and weights by Newton on the Legendre polynomial
+    let (nodes, weights): (Vec<f64>, Vec<f64>) = (1..=20)
+        .map(|k| {
+            let mut x = (core::f64::consts::PI * (k as f64 - 0.25) / 20.5).cos();
+            let mut dp = 0.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for m in 2..=20 {
+                    let p2 = ((2 * m - 1) as f64 * x * p1 - (m - 1) as f64 * p0) / m as f64;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                dp = 20.0 * (x * p1 - p0) / (x * x - 1.0);
+                x -= p1 / dp;
+            }
+            (x, 2.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .unzip();
+    let (w1, w2) = (band.w1(), band.w2());
+    let panels = 4000;
+    let h = (w2 - w1) / panels as f64;
+    let mut sum = vec![0.0; 12];
+    for p in 0..panels {
+        let c = w1 + (p as f64 + 0.5) * h;
+        for (x, wt) in nodes.iter().zip(&weights) {
+            for (s, y) in sum.iter_mut().zip(integrand(c + 0.5 * h * x)) {
+                *s += 0.5 * h * wt * y;
+            }
+        }
+    }
+    for (i, (a, b)) in v.iter().zip(&sum).enumerate() {
+        assert!(rel(*a, *b) < 1e-10, "output {i}: {a} vs {b}");
+    }
+}
+
+#[test]
+fn band_gradients_match_central_differences() {
+    let (_, full) = car();
+    let (road, speed, coh) = (Road::concrete(), 20.0, TrackCoherence::Independent);
+    for band in [Band::new(4.0, 8.0).unwrap(), Band::new(12.0, f64::INFINITY).unwrap()] {
+        let (values, grads) =
+            full_car_band_variance_gradients(&full, &dampers(&C), &road, coh, speed, band).unwrap();
+        let plain = full_car_band_variances(&full, &dampers(&C), &road, coh, speed, band).unwrap();
+        for (a, b) in values.to_vec().iter().zip(plain.to_vec()) {
+            assert!(rel(*a, b) < 1e-12);
+        }
+        let flat = |v: &FullCarVariances| v.to_vec();
+        for j in 0..8 {
+            let h = 1e-4 * C[j];
+            let (mut up, mut down) = (C, C);
+            up[j] += h;
+            down[j] -= h;
+            let at = |c: &[f64; 8]| {
+                flat(&full_car_band_variances(&full, &dampers(c), &road, coh, speed, band).unwrap())
+            };
+            let (vu, vd, g, v) = (at(&up), at(&down), flat(&grads[j]), flat(&values));
+            for i in 0..12 {
+                let fd = (vu[i] - vd[i]) / (2.0 * h);
+                let scale = v[i] / C[j];
+                assert!(
+                    (g[i] - fd).abs() < 1e-6 * scale.max(fd.abs()),
+                    "{band:?} d output {i} / d c{j}: {} vs {fd}",
+                    g[i]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    let (_, full) = car();
+    let band = Band::new(4.0, 8.0).unwrap();
+    let d = dampers(&C);
+    assert!(
+        full_car_band_variances(
+            &full,
+            &d,
+            &Road::asphalt(),
+            TrackCoherence::Independent,
+            -1.0,
+            band
+        )
+        .is_err()
+    );
+}
+
+/// The paper's four bands' gradients add up to the exact full-band gradients (the Lyapunov
+/// derivative, §14.3), to 1e-8 of each gradient's scale.
+#[test]
+fn band_gradients_add_up_to_the_full_band_gradients() {
+    use semiactive_quartercar::full_car::full_car_variance_gradients;
+    let (_, full) = car();
+    let (road, speed, coh) = (Road::rough(), 15.0, TrackCoherence::Independent);
+    let (vf, gf) = full_car_variance_gradients(&full, &dampers(&C), &road, coh, speed).unwrap();
+    let mut sum = vec![vec![0.0; 12]; 8];
+    for band in Band::PAPER {
+        let (_, g) =
+            full_car_band_variance_gradients(&full, &dampers(&C), &road, coh, speed, band).unwrap();
+        for j in 0..8 {
+            for (s, x) in sum[j].iter_mut().zip(g[j].to_vec()) {
+                *s += x;
+            }
+        }
+    }
+    let v = vf.to_vec();
+    for j in 0..8 {
+        for (i, (s, e)) in sum[j].iter().zip(gf[j].to_vec()).enumerate() {
+            let scale = e.abs().max(v[i] / C[j]);
+            assert!((s - e).abs() < 1e-8 * scale, "d output {i} / d c{j}: {s} vs {e}");
+        }
+    }
+}
