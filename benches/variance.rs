@@ -148,7 +148,7 @@ fn benches(c: &mut Criterion) {
     });
     let full = FullCar::from_half_car(&half, 450.0, 1.5, 1.48, 0.35).unwrap();
     let corners = [front, front, rear, rear];
-    g.bench_function("full car, 12 full-band variances (independent wheel paths, delay)", |b| {
+    g.bench_function("full car, 20 full-band variances (independent wheel paths, delay)", |b| {
         b.iter(|| {
             full_car_variances(
                 &full,
@@ -160,7 +160,7 @@ fn benches(c: &mut Criterion) {
             .unwrap()
         })
     });
-    g.bench_function("full car, 12 full-band variances with the 8 gradients", |b| {
+    g.bench_function("full car, 20 full-band variances with the 8 gradients", |b| {
         b.iter(|| {
             full_car_variance_gradients(
                 &full,
@@ -173,7 +173,7 @@ fn benches(c: &mut Criterion) {
         })
     });
     let band48 = Band::new(4.0, 8.0).unwrap();
-    g.bench_function("full car, 12 variances 4-8 Hz with the 8 gradients (quadrature)", |b| {
+    g.bench_function("full car, 20 variances 4-8 Hz with the 8 gradients (quadrature)", |b| {
         b.iter(|| {
             full_car_band_variance_gradients(
                 &full,
@@ -186,7 +186,7 @@ fn benches(c: &mut Criterion) {
             .unwrap()
         })
     });
-    g.bench_function("full car, 12 variances 4-8 Hz (quadrature)", |b| {
+    g.bench_function("full car, 20 variances 4-8 Hz (quadrature)", |b| {
         b.iter(|| {
             full_car_band_variances(
                 &full,

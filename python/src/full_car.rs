@@ -47,8 +47,8 @@ impl PyFullCar {
 }
 
 /// The exact full-band variances of the full car (dict: heave_accel, pitch_accel, roll_accel,
-/// seat_accel, and rattle / dynamic_load as 4-tuples front-left, front-right, rear-left,
-/// rear-right) with the corner dampers `dampers` = four (c1, c2) [Ns/m] in that order, on `road`
+/// seat_accel, and rattle / dynamic_load / rel_velocity / body_velocity as 4-tuples front-left,
+/// front-right, rear-left, rear-right) with the corner dampers `dampers` = four (c1, c2) [Ns/m] in that order, on `road`
 /// at `speed` [m/s]; `tracks`: "identical" (the same profile under both wheels of an axle) or
 /// "independent" (independent paths, each of the road's spectrum); the rear wheels on the front
 /// ones' paths delayed by the wheelbase over the speed (`docs/model.md` §15).
@@ -90,5 +90,7 @@ pub fn full_car_variances<'py>(
     d.set_item("seat_accel", v.seat_accel)?;
     d.set_item("rattle", v.rattle)?;
     d.set_item("dynamic_load", v.dynamic_load)?;
+    d.set_item("rel_velocity", v.rel_velocity)?;
+    d.set_item("body_velocity", v.body_velocity)?;
     Ok(d)
 }

@@ -4,7 +4,7 @@
 //! central differences of the band values; a bad speed is an error.
 
 use semiactive_quartercar::full_car::{
-    FullCar, FullCarVariances, TrackCoherence, full_car_band_variance_gradients,
+    FULL_CAR_OUTPUTS, FullCar, FullCarVariances, TrackCoherence, full_car_band_variance_gradients,
     full_car_band_variances, full_car_variances, system,
 };
 use semiactive_quartercar::half_car::{HalfCar, HalfCarOutput, half_car_band_variances};
@@ -33,7 +33,7 @@ fn paper_bands_add_up_to_the_full_band() {
         (Road::rough(), 15.0, TrackCoherence::Identical),
     ] {
         let exact = full_car_variances(&full, &dampers(&C), &road, coh, speed).unwrap().to_vec();
-        let mut sum = [0.0; 12];
+        let mut sum = [0.0; FULL_CAR_OUTPUTS];
         for band in Band::PAPER {
             let v = full_car_band_variances(&full, &dampers(&C), &road, coh, speed, band).unwrap();
             for (s, x) in sum.iter_mut().zip(v.to_vec()) {
@@ -100,7 +100,7 @@ fn agrees_with_a_fixed_grid_quadrature() {
         }
         let lu = m.lu();
         let delay = Complex::new(0.0, -w * s.delay).exp();
-        let mut out = vec![0.0; 12];
+        let mut out = vec![0.0; FULL_CAR_OUTPUTS];
         for (bf, br) in &s.sources {
             let b = DVector::from_fn(n, |i, _| Complex::new(bf[i], 0.0) + delay * br[i]);
             let g = lu.solve(&b).unwrap();
@@ -132,7 +132,7 @@ fn agrees_with_a_fixed_grid_quadrature() {
     let (w1, w2) = (band.w1(), band.w2());
     let panels = 4000;
     let h = (w2 - w1) / panels as f64;
-    let mut sum = vec![0.0; 12];
+    let mut sum = vec![0.0; FULL_CAR_OUTPUTS];
     for p in 0..panels {
         let c = w1 + (p as f64 + 0.5) * h;
         for (x, wt) in nodes.iter().zip(&weights) {
@@ -167,7 +167,7 @@ fn band_gradients_match_central_differences() {
                 flat(&full_car_band_variances(&full, &dampers(c), &road, coh, speed, band).unwrap())
             };
             let (vu, vd, g, v) = (at(&up), at(&down), flat(&grads[j]), flat(&values));
-            for i in 0..12 {
+            for i in 0..FULL_CAR_OUTPUTS {
                 let fd = (vu[i] - vd[i]) / (2.0 * h);
                 let scale = v[i] / C[j];
                 assert!(
@@ -206,7 +206,7 @@ fn band_gradients_add_up_to_the_full_band_gradients() {
     let (_, full) = car();
     let (road, speed, coh) = (Road::rough(), 15.0, TrackCoherence::Independent);
     let (vf, gf) = full_car_variance_gradients(&full, &dampers(&C), &road, coh, speed).unwrap();
-    let mut sum = vec![vec![0.0; 12]; 8];
+    let mut sum = vec![vec![0.0; FULL_CAR_OUTPUTS]; 8];
     for band in Band::PAPER {
         let (_, g) =
             full_car_band_variance_gradients(&full, &dampers(&C), &road, coh, speed, band).unwrap();

@@ -4,7 +4,7 @@
 //! sources `(B_f, B_r)` (the rear axle `tau` later), each output's response to source `s` is
 //! `y_l(jw) = C_l (jw - A)^{-1} (B_f + B_r e^{-j w tau})` and its variance over `[w1, w2]` is
 //! `(1 / pi) int_{w1}^{w2} sum_s |y_l|^2 dw`: not rational (the delay), so adaptive
-//! Gauss-Kronrod quadrature of all twelve outputs on shared nodes (one 7 x 7 complex LU per
+//! Gauss-Kronrod quadrature of all twenty outputs on shared nodes (one 7 x 7 complex LU per
 //! node, [`Resolvent`]), split at the car's resonances, with its error bound (truncation estimate plus the
 //! integrand's rounding bound) checked against [`FULL_CAR_BAND_ACCEPT`]; an open band
 //! `[w1, inf)` is integrated on `t in [0, 1)` with `w = w1 + W t / (1 - t)` (`W` the largest
@@ -21,8 +21,8 @@
 use nalgebra::{Complex, SMatrix, SVector};
 
 use super::model::{
-    FullCar, FullCarVariances, STATES, TrackCoherence, full_car_variance_gradients,
-    full_car_variances, system_raw, unit_coefficient,
+    FULL_CAR_OUTPUTS, FullCar, FullCarVariances, STATES, TrackCoherence,
+    full_car_variance_gradients, full_car_variances, system_raw, unit_coefficient,
 };
 use crate::band::Band;
 use crate::damping::Damping;
@@ -47,7 +47,7 @@ const INTEGRAND_ROUNDING: f64 = 7.2e-11;
 /// checked against the acceptance afterwards).
 const QUADRATURE_TOL: f64 = 1e-10;
 
-const OUTPUTS: usize = 12;
+const OUTPUTS: usize = FULL_CAR_OUTPUTS;
 const COEFFICIENTS: usize = 8;
 
 type Cx = Complex<f64>;
@@ -78,7 +78,9 @@ struct FrequencySystem {
     road_poles: [f64; 4],
     sources: Vec<(Vec18, Vec18)>,
     tau: f64,
-    rows: [Vec18; OUTPUTS],
+    /// The output rows as a matrix, and their moduli.
+    rmat: SMatrix<f64, OUTPUTS, STATES>,
+    rabs: SMatrix<f64, OUTPUTS, STATES>,
     /// Distinct force directions `u` (one per corner).
     us: Vec<Vec18>,
     dirs: Vec<Direction>,
@@ -175,7 +177,8 @@ impl FrequencySystem {
             a,
             sources,
             tau: s.delay,
-            rows: rows_of(&s.rows),
+            rmat: SMatrix::from_fn(|l, i| s.rows[l][i]),
+            rabs: SMatrix::from_fn(|l, i| s.rows[l][i].abs()),
             us: Vec::new(),
             dirs: Vec::new(),
         };
@@ -213,8 +216,8 @@ impl FrequencySystem {
         Ok(out)
     }
 
-    /// The integrand at `w` `rad/s` into `out`: the twelve `(1/pi) sum_s |y_l|^2`, then (with
-    /// gradients) their derivatives, coefficient-major (`out[12 + 12 j + l]`); and into `round`
+    /// The integrand at `w` `rad/s` into `out`: the twenty `(1/pi) sum_s |y_l|^2`, then (with
+    /// gradients) their derivatives, coefficient-major (`out[20 + 20 j + l]`); and into `round`
     /// allowances for their rounding errors: `k |y_l|^2` (`k` the LU's relative accuracy, as the
     /// half car's) plus `(k S)^2` with `S = sum_i |C_li| |g_i|` the size of the terms of `y_l`
     /// (an output that is zero by structure, the roll on identical paths, has a value below
@@ -226,45 +229,42 @@ impl FrequencySystem {
         let lu = Resolvent::new(self, w);
         let inv_pi = 1.0 / core::f64::consts::PI;
         let k = INTEGRAND_ROUNDING;
-        let gu: Vec<SVector<Cx, STATES>> =
-            self.us.iter().filter_map(|u| lu.solve(self, &u.map(|x| Cx::new(x, 0.0)))).collect();
-        if gu.len() != self.us.len() {
-            return fail(out);
+        // real and imaginary parts, and |re| + |im| (bounds the modulus within sqrt 2, no hypot)
+        let split = |g: &SVector<Cx, STATES>| {
+            (g.map(|z| z.re), g.map(|z| z.im), g.map(|z| z.re.abs() + z.im.abs()))
+        };
+        let mut c_gu: Vec<[(Cx, f64); OUTPUTS]> = Vec::with_capacity(self.us.len());
+        for u in &self.us {
+            let Some(g) = lu.solve(self, &u.map(|x| Cx::new(x, 0.0))) else {
+                return fail(out);
+            };
+            // C_l G u_k and its size, shared by the sources and the coefficients of a corner
+            let (re, im, ab) = split(&g);
+            let (cr, ci, ca) = (self.rmat * re, self.rmat * im, self.rabs * ab);
+            c_gu.push(core::array::from_fn(|l| (Cx::new(cr[l], ci[l]), ca[l])));
         }
         let delay = Cx::new(0.0, -w * self.tau).exp();
-        let dot = |r: &Vec18, g: &SVector<Cx, STATES>| -> Cx {
-            r.iter().zip(g.iter()).map(|(a, b)| b * *a).sum()
-        };
-        // |re| + |im| bounds the modulus within sqrt 2 (and costs no hypot)
-        let size = |r: &Vec18, g: &SVector<Cx, STATES>| -> f64 {
-            r.iter().zip(g.iter()).map(|(a, b)| a.abs() * (b.re.abs() + b.im.abs())).sum()
-        };
         let modulus = |z: Cx| z.norm_sqr().sqrt();
-        // C_l G u_k and its size, shared by the sources and the coefficients of a corner
-        let c_gu: Vec<Vec<(Cx, f64)>> = self
-            .rows
-            .iter()
-            .map(|r| gu.iter().map(|g| (dot(r, g), size(r, g))).collect())
-            .collect();
         for (bf, br) in &self.sources {
             let b: SVector<Cx, STATES> =
                 bf.map(|x| Cx::new(x, 0.0)) + br.map(|x| Cx::new(x, 0.0)) * delay;
             let Some(g) = lu.solve(self, &b) else {
                 return fail(out);
             };
-            let y: [Cx; OUTPUTS] = core::array::from_fn(|l| dot(&self.rows[l], &g));
-            let sz: [f64; OUTPUTS] = core::array::from_fn(|l| size(&self.rows[l], &g));
+            let (re, im, ab) = split(&g);
+            let (yr, yi, sz) = (self.rmat * re, self.rmat * im, self.rabs * ab);
             for l in 0..OUTPUTS {
-                out[l] += y[l].norm_sqr() * inv_pi;
-                round[l] += (k * y[l].norm_sqr() + (k * sz[l]).powi(2)) * inv_pi;
+                let y2 = yr[l] * yr[l] + yi[l] * yi[l];
+                out[l] += y2 * inv_pi;
+                round[l] += (k * y2 + (k * sz[l]).powi(2)) * inv_pi;
             }
             for (j, d) in self.dirs.iter().enumerate() {
                 // G A_j g = scale (G u) (v^T g); C_lj g = mu_l (v^T g) where C_lj = mu_l v^T
-                let vg0 = dot(&d.v, &g);
-                let vs0 = size(&d.v, &g);
+                let vg0 = Cx::new(d.v.dot(&re), d.v.dot(&im));
+                let vs0 = d.v.abs().dot(&ab);
                 let vg = vg0 * d.scale;
                 for l in 0..OUTPUTS {
-                    let (cu, su) = c_gu[l][d.u];
+                    let (cu, su) = c_gu[d.u][l];
                     let (mut dy, mut dsz) = (cu * vg, su * modulus(vg));
                     match d.along_v[l] {
                         Some(mu) => {
@@ -272,13 +272,15 @@ impl FrequencySystem {
                             dsz += mu.abs() * vs0;
                         }
                         None => {
-                            dy += dot(&d.rows[l], &g);
-                            dsz += size(&d.rows[l], &g);
+                            let r = &d.rows[l];
+                            dy += Cx::new(r.dot(&re), r.dot(&im));
+                            dsz += r.abs().dot(&ab);
                         }
                     }
+                    let y = Cx::new(yr[l], yi[l]);
                     let at = OUTPUTS + OUTPUTS * j + l;
-                    out[at] += 2.0 * (y[l].conj() * dy).re * inv_pi;
-                    round[at] += 2.0 * k * (modulus(y[l]) * modulus(dy) + k * sz[l] * dsz) * inv_pi;
+                    out[at] += 2.0 * (y.conj() * dy).re * inv_pi;
+                    round[at] += 2.0 * k * (modulus(y) * modulus(dy) + k * sz[l] * dsz) * inv_pi;
                 }
             }
         }
@@ -393,7 +395,7 @@ fn band_values(
     Ok((values, grads))
 }
 
-/// The variances of the full car's twelve outputs over `band` (the exact full-band values for
+/// The variances of the full car's twenty outputs over `band` (the exact full-band values for
 /// the whole axis), as [`full_car_variances`] otherwise.
 ///
 /// # Errors

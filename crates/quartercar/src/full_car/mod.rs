@@ -13,6 +13,6 @@ pub use band::{
 };
 pub use mechanics::{FULL_CAR_STATES, FullCarMechanics, FullCarState};
 pub use model::{
-    Corner, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence,
+    Corner, FULL_CAR_OUTPUTS, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence,
     full_car_variance_gradients, full_car_variances, system,
 };

@@ -241,7 +241,14 @@ pub struct FullCarVariances {
     pub rattle: [f64; 4],
     /// Dynamic tyre load over the corner's static load per corner.
     pub dynamic_load: [f64; 4],
+    /// Relative velocity `z_i' - zu_i'` per corner `(m/s)^2` (the damper's stroke rate).
+    pub rel_velocity: [f64; 4],
+    /// The body's velocity over the corner `z_i'` per corner `(m/s)^2` (the skyhook term's).
+    pub body_velocity: [f64; 4],
 }
+
+/// The number of the full car's outputs ([`FullCarVariances::to_vec`]).
+pub const FULL_CAR_OUTPUTS: usize = 20;
 
 /// The system `(A, [(B_f, B_r); 2], rows)` of the full car: the two noise sources (common,
 /// difference), each entering the front road state and, delayed, the rear one.
@@ -370,6 +377,19 @@ pub(crate) fn system_raw(
         r[3 + k] -= 1.0;
         rows.push(r * (kt / static_load(c)));
     }
+    // the corners' relative and body velocities
+    for body_only in [false, true] {
+        for (k, &c) in Corner::ALL.iter().enumerate() {
+            let mut r = DVector::<f64>::zeros(STATES);
+            r[7] = 1.0;
+            r[8] = car.x(c);
+            r[9] = car.y(c);
+            if !body_only {
+                r[10 + k] = -1.0;
+            }
+            rows.push(r);
+        }
+    }
     System { a, sources, delay: (f.a + f.b) / speed, rows }
 }
 
@@ -394,11 +414,14 @@ pub fn full_car_variances(
 }
 
 impl FullCarVariances {
-    /// The twelve values in output order (heave, pitch, roll, seat, 4 travels, 4 loads).
+    /// The values in output order (heave, pitch, roll, seat, 4 travels, 4 loads, 4 relative
+    /// and 4 body velocities).
     pub fn to_vec(&self) -> Vec<f64> {
         let mut v = vec![self.heave_accel, self.pitch_accel, self.roll_accel, self.seat_accel];
         v.extend_from_slice(&self.rattle);
         v.extend_from_slice(&self.dynamic_load);
+        v.extend_from_slice(&self.rel_velocity);
+        v.extend_from_slice(&self.body_velocity);
         v
     }
 
@@ -410,6 +433,8 @@ impl FullCarVariances {
             seat_accel: v[3],
             rattle: [v[4], v[5], v[6], v[7]],
             dynamic_load: [v[8], v[9], v[10], v[11]],
+            rel_velocity: [v[12], v[13], v[14], v[15]],
+            body_velocity: [v[16], v[17], v[18], v[19]],
         }
     }
 }
@@ -445,17 +470,19 @@ pub fn full_car_variance_gradients(
     let zero = system_raw(car, [(0.0, 0.0); 4], coherence, road, speed);
     let cov = DelayedCovariance::new(s.a.clone(), &s.sources, s.delay)?;
     let values: Vec<f64> = s.rows.iter().map(|r| cov.variance(r)).collect();
-    let mut grads = [FullCarVariances::from_slice(&[0.0; 12]); 8];
+    let mut grads = [FullCarVariances::from_slice(&[0.0; FULL_CAR_OUTPUTS]); 8];
+    // the rows as the columns of R: d(r^T P r) = r^T dP r + 2 dr^T P r, all rows at once
+    let r = DMatrix::from_columns(&s.rows);
+    let pr = cov.p() * &r;
     for (j, grad) in grads.iter_mut().enumerate() {
         let dir = system_raw(car, unit_coefficient(j), coherence, road, speed);
         let dp = cov.derivative(&(&dir.a - &zero.a))?;
-        let g: Vec<f64> = s
-            .rows
-            .iter()
-            .zip(dir.rows.iter().zip(zero.rows.iter()))
-            .map(|(r, (rd, r0))| {
-                let dr = rd - r0;
-                (r.transpose() * &dp * r)[(0, 0)] + 2.0 * (dr.transpose() * cov.p() * r)[(0, 0)]
+        let dpr = &dp * &r;
+        let g: Vec<f64> = (0..s.rows.len())
+            .map(|l| {
+                let dr = &dir.rows[l] - &zero.rows[l];
+                let moved = if dr.amax() > 0.0 { 2.0 * dr.dot(&pr.column(l)) } else { 0.0 };
+                s.rows[l].dot(&dpr.column(l)) + moved
             })
             .collect();
         *grad = FullCarVariances::from_slice(&g);
