@@ -10,6 +10,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use semiactive::design::closed_loop::{Damper, Sensors};
+use semiactive::design::full_car_design::optimize_full_car_schedule;
 use semiactive::design::full_car_loop::{
     FullCarLaw, FullCarLoopOptions, axle_schedules, simulate_full_car,
 };
@@ -91,6 +92,21 @@ fn benches(c: &mut Criterion) {
         })
     });
     let axles = axle_schedules(&full, QuarterCar::PAPER_RATTLE_SPACE, &settings, &damper).unwrap();
+    let bounded = settings.clone().for_damper(damper.dissipative_range());
+    g.bench_function("full car: schedule on its own band variances (3 x 4, warm-started)", |b| {
+        b.iter(|| {
+            optimize_full_car_schedule(
+                black_box(&full),
+                QuarterCar::PAPER_RATTLE_SPACE,
+                &roads,
+                &BandPolicy::PAPER,
+                TrackCoherence::Independent,
+                &bounded,
+                Some(&axles.schedules),
+            )
+            .unwrap()
+        })
+    });
     let law =
         FullCarLaw::Product { configs: axles.configs.clone(), damper, sensors: Sensors::default() };
     let options = FullCarLoopOptions {

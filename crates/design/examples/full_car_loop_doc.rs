@@ -6,11 +6,12 @@
 //! `cargo run --release -p semiactive-design --example full_car_loop_doc -- [seconds per road] > docs/full-car-closed-loop.md`
 //! (default 200 s per road).
 
-use semiactive_design::DampingSettings;
 use semiactive_design::closed_loop::{Damper, Sensors};
+use semiactive_design::full_car_design::optimize_full_car_schedule;
 use semiactive_design::full_car_loop::{
-    FullCarLoopOptions, FullCarRun, axle_schedules, full_car_closed_loop,
+    FullCarLoopOptions, FullCarRun, axle_schedules, full_car_closed_loop, full_car_configs,
 };
+use semiactive_design::{BandPolicy, DampingSettings, NamedRoad};
 use semiactive_quartercar::comfort::ComfortClass;
 use semiactive_quartercar::full_car::{FullCar, TrackCoherence};
 use semiactive_quartercar::half_car::HalfCar;
@@ -29,6 +30,20 @@ fn main() {
     let rattle = QuarterCar::PAPER_RATTLE_SPACE;
     let axles = axle_schedules(&car, rattle, &DampingSettings::default(), &damper).expect("axles");
     let options = FullCarLoopOptions { duration: secs, ..FullCarLoopOptions::default() };
+    let settings = DampingSettings::default().for_damper(damper.dissipative_range());
+    let t0 = std::time::Instant::now();
+    let full_schedule = optimize_full_car_schedule(
+        &car,
+        rattle,
+        &NamedRoad::paper(),
+        &BandPolicy::PAPER,
+        TrackCoherence::Independent,
+        &settings,
+        Some(&axles.schedules),
+    )
+    .expect("full-car schedule");
+    let design_s = t0.elapsed().as_secs_f64();
+    let full_configs = full_car_configs(&axles, &full_schedule, &damper).expect("configs");
     let f = car.fields();
     println!("# The full car's closed loop: the product at four corners\n");
     println!(
@@ -78,6 +93,33 @@ fn main() {
         }
     }
     println!();
+    println!(
+        "## The schedule designed on the full car `(c1, c2)` front / rear Ns/m\n\n\
+         `optimize_full_car_schedule`: the same problem on the full car's own band variances \
+         (pitch and roll coupling, the delayed rear paths, independent left and right paths), the \
+         constraints (23)-(26) at every corner, warm-started from the axle schedules above \
+         ({design_s:.2} s for the 12 cells). Objective: the seat's acceleration (the mean \
+         corner dynamic load at 8-12 Hz).\n"
+    );
+    println!("| road | 0-4 Hz | 4-8 Hz | 8-12 Hz | 12+ Hz |");
+    println!("|---|---|---|---|---|");
+    for (r, road) in full_schedule.roads.iter().enumerate() {
+        let cells: Vec<String> = full_schedule.cells[r]
+            .iter()
+            .map(|c| {
+                format!(
+                    "({:.0}, {:.0}) / ({:.0}, {:.0}){}",
+                    c.front.0,
+                    c.front.1,
+                    c.rear.0,
+                    c.rear.1,
+                    if c.feasible { "" } else { " infeasible" }
+                )
+            })
+            .collect();
+        println!("| {} | {} |", road.name, cells.join(" | "));
+    }
+    println!();
     println!("## The product against the passive damper of equal road holding\n");
     println!(
         "| road | run | seat RMS m/s^2 | seat a_w m/s^2 (ISO 2631-1) | road holding | loads FL / FR / RL / RR | heave / pitch / roll accel | comfort gain (raw) | comfort gain (a_w) |"
@@ -90,6 +132,7 @@ fn main() {
     ];
     let mut checks = Vec::new();
     let mut gains = Vec::new();
+    let mut full_gains = Vec::new();
     for &(name, road, speed) in &drives {
         let r = full_car_closed_loop(
             &car,
@@ -135,6 +178,35 @@ fn main() {
             m.pitch_accel,
             m.roll_accel
         );
+        let rf = full_car_closed_loop(
+            &car,
+            &road,
+            speed,
+            TrackCoherence::Independent,
+            &full_configs,
+            &damper,
+            &sensors,
+            (200.0, 6000.0),
+            &options,
+            &|| false,
+        )
+        .expect("full-car loop");
+        let pf = &rf.product;
+        println!(
+            "| | product, schedule designed on the full car | {:.4} (+-{:.1} %) | {:.4} ({}) | {:.4} | {} | {:.3} / {:.3} / {:.3} | **{:+.1} %** | **{:+.1} %** |",
+            pf.seat_accel,
+            100.0 * pf.rel_error[0],
+            pf.seat_weighted,
+            class(pf.seat_weighted),
+            pf.road_holding,
+            loads(pf),
+            pf.heave_accel,
+            pf.pitch_accel,
+            pf.roll_accel,
+            100.0 * rf.comfort_gain,
+            100.0 * rf.weighted_gain
+        );
+        full_gains.push(rf.comfort_gain);
         let best = r.passive_curve.most_comfortable();
         println!(
             "| | most comfortable passive, c = {:.0} / {:.0} (exact) | {:.4} | | {:.4} | | | | |",
@@ -171,6 +243,10 @@ fn main() {
         "\nComfort gain at the seat at equal road holding (seed {}): {}.\n",
         options.seed,
         gains.iter().map(|g| format!("{:+.1} %", 100.0 * g)).collect::<Vec<_>>().join(" / ")
+    );
+    println!(
+        "With the schedule designed on the full car: {}.\n",
+        full_gains.iter().map(|g| format!("{:+.1} %", 100.0 * g)).collect::<Vec<_>>().join(" / ")
     );
     println!("## Other seeds (the same drives, other roads and sensor noise)\n");
     println!("| seed | asphalt raw / a_w | concrete raw / a_w | rough raw / a_w |");

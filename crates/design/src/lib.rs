@@ -33,6 +33,7 @@ pub mod closed_loop;
 mod constraint;
 pub mod controller_design;
 mod error;
+pub mod full_car_design;
 pub mod full_car_loop;
 pub mod half_car_design;
 mod interrupt;

@@ -170,10 +170,13 @@ fn band_gradients_match_central_differences() {
             for i in 0..FULL_CAR_OUTPUTS {
                 let fd = (vu[i] - vd[i]) / (2.0 * h);
                 let scale = v[i] / C[j];
+                // the differences' own error: the values are accurate to 1e-9
+                let noise = 1e-9 * v[i] / h;
                 assert!(
-                    (g[i] - fd).abs() < 1e-6 * scale.max(fd.abs()),
-                    "{band:?} d output {i} / d c{j}: {} vs {fd}",
-                    g[i]
+                    (g[i] - fd).abs() < 1e-6 * scale.max(fd.abs()) + noise,
+                    "{band:?} d output {i} / d c{j}: {} vs {fd} (v {}, scale {scale:e})",
+                    g[i],
+                    v[i]
                 );
             }
         }
@@ -223,4 +226,41 @@ fn band_gradients_add_up_to_the_full_band_gradients() {
             assert!((s - e).abs() < 1e-8 * scale, "d output {i} / d c{j}: {s} vs {e}");
         }
     }
+}
+
+/// The selected outputs alone (the design's objective) agree with all twenty, values and
+/// gradients, to the acceptance; a bad index is an error.
+#[test]
+fn selected_outputs_agree_with_all() {
+    use semiactive_quartercar::full_car::full_car_band_selected;
+    let (_, full) = car();
+    let (road, speed, coh) = (Road::asphalt(), 20.0, TrackCoherence::Independent);
+    for band in [Band::new(4.0, 8.0).unwrap(), Band::new(12.0, f64::INFINITY).unwrap()] {
+        let (v, g) =
+            full_car_band_variance_gradients(&full, &dampers(&C), &road, coh, speed, band).unwrap();
+        let picked = [3, 8, 10];
+        let (sv, sg) =
+            full_car_band_selected(&full, &dampers(&C), &road, coh, speed, band, &picked, true)
+                .unwrap();
+        for (k, &o) in picked.iter().enumerate() {
+            assert!(rel(sv[k], v.to_vec()[o]) < 2e-9, "{band:?} output {o}");
+            for j in 0..8 {
+                let want = g[j].to_vec()[o];
+                assert!((sg[k][j] - want).abs() < 1e-6 * (want.abs() + sv[k] / C[j]), "{o} {j}");
+            }
+        }
+    }
+    assert!(
+        full_car_band_selected(
+            &full,
+            &dampers(&C),
+            &road,
+            coh,
+            speed,
+            Band::PAPER[1],
+            &[20],
+            false
+        )
+        .is_err()
+    );
 }

@@ -101,6 +101,52 @@ pub fn axle_schedules(
     })
 }
 
+/// The controller configurations of a schedule designed on the full car
+/// ([`crate::full_car_design::optimize_full_car_schedule`], over the same roads and bands as
+/// `axles`): each axle's table takes the full car's `(c1, c2)` of its corners, with the
+/// axle's corner car for the estimators and the RMS tables.
+///
+/// # Errors
+/// [`FullCarLoopError`] if the shapes differ or a configuration fails.
+pub fn full_car_configs(
+    axles: &AxleSchedules,
+    schedule: &crate::full_car_design::FullCarSchedule,
+    damper: &Damper,
+) -> Result<Box<[Config<3, 4>; 2]>, FullCarLoopError> {
+    let mut configs = Vec::with_capacity(2);
+    for axle in 0..2 {
+        let mut s = axles.schedules[axle].clone();
+        if schedule.cells.len() != s.cells.len()
+            || schedule.cells.iter().zip(&s.cells).any(|(a, b)| a.len() != b.len())
+        {
+            return Err(DampingError::Shape(
+                "the full car's schedule and the axles' differ".into(),
+            )
+            .into());
+        }
+        for (row, full_row) in s.cells.iter_mut().zip(&schedule.cells) {
+            for (cell, full) in row.iter_mut().zip(full_row) {
+                let (c1, c2) = if axle == 0 { full.front } else { full.rear };
+                cell.c1 = c1;
+                cell.c2 = c2;
+                cell.status = if full.feasible {
+                    crate::BandStatus::Optimal
+                } else {
+                    crate::BandStatus::Infeasible
+                };
+            }
+        }
+        let table = s.to_controller::<3, 4>()?;
+        configs.push(product_config(
+            &axles.cars[axle],
+            &table,
+            damper,
+            &LossChainOptions::default(),
+        )?);
+    }
+    Ok(Box::new([configs[0], configs[1]]))
+}
+
 /// The product on a full car against the passive damper of equal road holding.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FullCarLoop {

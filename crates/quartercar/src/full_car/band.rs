@@ -7,9 +7,11 @@
 //! Gauss-Kronrod quadrature of all twenty outputs on shared nodes (one 7 x 7 complex LU per
 //! node, [`Resolvent`]), split at the car's resonances, with its error bound (truncation estimate plus the
 //! integrand's rounding bound) checked against [`FULL_CAR_BAND_ACCEPT`]; an open band
-//! `[w1, inf)` is integrated on `t in [0, 1)` with `w = w1 + W t / (1 - t)` (`W` the largest
-//! pole modulus). An output whose value is below its rounding bound is zero by structure (the
-//! roll of a symmetric car on identical paths) and is reported as 0.
+//! `[w1, inf)` is the exact full-band value minus `[0, w1)`, the quadrature's tolerance set
+//! relative to that difference (the delayed cross terms oscillate without end above `w1`: no
+//! quadrature of the tail resolves them cheaply). An output whose value is below its rounding
+//! bound is zero by structure (the roll of a symmetric car on identical paths) and is reported
+//! as 0.
 //!
 //! The gradient in coefficient `c_j` (`A = A_0 + sum_j c_j A_j`, `C_l = C_l0 + sum_j c_j C_lj`)
 //! differentiates the integrand exactly: `dy_l = C_l G A_j G b + C_lj G b`, `G = (jw - A)^{-1}`.
@@ -39,9 +41,9 @@ pub const FULL_CAR_BAND_ACCEPT: f64 = 1e-9;
 /// above which it is an error.
 pub const FULL_CAR_BAND_GRADIENT_ACCEPT: f64 = 1e-7;
 
-/// Relative rounding allowance for one evaluation of the integrand (an 18 x 18 complex LU:
-/// `1e3 x 324 eps` for a condition number up to 1e3; an allowance, not a proven bound).
-const INTEGRAND_ROUNDING: f64 = 7.2e-11;
+/// Relative rounding of a dot product of 18 terms (`18 eps`, as a bound on `|sum| - computed`
+/// over the sum of the terms' moduli).
+const DOT_ROUNDING: f64 = 18.0 * f64::EPSILON;
 
 /// The adaptive rule's target, a tenth of [`FULL_CAR_BAND_ACCEPT`] (its error estimate is
 /// checked against the acceptance afterwards).
@@ -108,6 +110,7 @@ fn rank_one(m: &Real18) -> Option<(Vec18, Vec18)> {
 /// complex LU instead of 18 x 18.
 struct Resolvent {
     w: f64,
+    k: SMatrix<Cx, 7, 7>,
     lu: nalgebra::LU<Cx, nalgebra::Const<7>, nalgebra::Const<7>>,
 }
 
@@ -118,10 +121,20 @@ impl Resolvent {
             let diag = if i == j { Cx::new(-w * w, 0.0) } else { Cx::new(0.0, 0.0) };
             diag - jw * sys.a_vv[(i, j)] - Cx::new(sys.a_vx[(i, j)], 0.0)
         });
-        Self { w, lu: k.lu() }
+        Self { w, lu: k.lu(), k }
     }
 
-    fn solve(&self, sys: &FrequencySystem, b: &SVector<Cx, STATES>) -> Option<SVector<Cx, STATES>> {
+    /// `g = (jw - A)^{-1} b`, and with `refine` one step of iterative refinement and a
+    /// componentwise bound on the error (`|re| + |im|` of the refinement's correction, at least
+    /// `16 eps |g|`): an a-posteriori estimate of the solve's accuracy, not an assumed
+    /// condition number. Without `refine` the bound is `rel |g|` (`rel`: the caller's estimate
+    /// of the relative accuracy from refined solves on the same factors).
+    fn solve(
+        &self,
+        sys: &FrequencySystem,
+        b: &SVector<Cx, STATES>,
+        refine: Option<f64>,
+    ) -> Option<(SVector<Cx, STATES>, SVector<f64, STATES>)> {
         let jw = Cx::new(0.0, self.w);
         let r: [Cx; 4] = core::array::from_fn(|k| b[14 + k] / (jw - sys.road_poles[k]));
         let bx = b.fixed_rows::<7>(0);
@@ -130,16 +143,30 @@ impl Resolvent {
             let vv: Cx = (0..7).map(|j| bx[j] * sys.a_vv[(i, j)]).sum();
             b[7 + i] + road + jw * bx[i] - vv
         });
-        let x = self.lu.solve(&rhs)?;
+        let mut x = self.lu.solve(&rhs)?;
+        let size = |z: Cx| z.re.abs() + z.im.abs();
+        let floor = 16.0 * f64::EPSILON;
+        let dx_size: [f64; 7] = match refine {
+            None => {
+                let dx = self.lu.solve(&(rhs - self.k * x))?;
+                x += dx;
+                core::array::from_fn(|i| size(dx[i]))
+            }
+            Some(rel) => core::array::from_fn(|i| rel * size(x[i])),
+        };
         let mut g = SVector::<Cx, STATES>::zeros();
+        let mut e = SVector::<f64, STATES>::zeros();
         for i in 0..7 {
             g[i] = x[i];
             g[7 + i] = jw * x[i] - bx[i];
+            e[i] = dx_size[i] + floor * size(x[i]);
+            e[7 + i] = self.w * e[i] + floor * size(g[7 + i]);
         }
         for k in 0..4 {
             g[14 + k] = r[k];
+            e[14 + k] = floor * size(r[k]);
         }
-        g.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(g)
+        g.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some((g, e))
     }
 }
 
@@ -151,8 +178,15 @@ impl FrequencySystem {
         road: &Road,
         speed: f64,
         gradients: bool,
+        select: &[bool; OUTPUTS],
     ) -> Result<Self, ModelError> {
-        let s = system_raw(car, dampers.map(|d| (d.c1(), d.c2())), coherence, road, speed);
+        let mut s = system_raw(car, dampers.map(|d| (d.c1(), d.c2())), coherence, road, speed);
+        // the outputs not asked for integrate to zero and steer nothing
+        for (row, &keep) in s.rows.iter_mut().zip(select) {
+            if !keep {
+                row.fill(0.0);
+            }
+        }
         let a = Real18::from_iterator(s.a.iter().copied());
         let sources = s
             .sources
@@ -193,7 +227,10 @@ impl FrequencySystem {
                     detail: "a coefficient's direction is not of rank one",
                 })?;
                 let rj = rows_of(&d.rows);
-                let rows = core::array::from_fn(|l| rj[l] - r0[l]);
+                let rows =
+                    core::array::from_fn(
+                        |l| if select[l] { rj[l] - r0[l] } else { Vec18::zeros() },
+                    );
                 let shared = out.us.iter().position(|w| {
                     let s = u.dot(w) / w.dot(w);
                     (u - w * s).amax() <= 1e-12 * u.amax()
@@ -218,77 +255,88 @@ impl FrequencySystem {
 
     /// The integrand at `w` `rad/s` into `out`: the twenty `(1/pi) sum_s |y_l|^2`, then (with
     /// gradients) their derivatives, coefficient-major (`out[20 + 20 j + l]`); and into `round`
-    /// allowances for their rounding errors: `k |y_l|^2` (`k` the LU's relative accuracy, as the
-    /// half car's) plus `(k S)^2` with `S = sum_i |C_li| |g_i|` the size of the terms of `y_l`
-    /// (an output that is zero by structure, the roll on identical paths, has a value below
-    /// it). NaN if singular.
+    /// bounds on their rounding errors: with `e_l` a bound on `|y_l|`'s error (the solves'
+    /// a-posteriori error through `|C_l|`, plus the dot product's rounding),
+    /// `2 |y_l| e_l + e_l^2` (an output that is zero by structure, the roll on identical paths,
+    /// has a value below it). NaN if singular.
     fn integrand(&self, w: f64, out: &mut [f64], round: &mut [f64]) {
         out.iter_mut().for_each(|x| *x = 0.0);
         round.iter_mut().for_each(|x| *x = 0.0);
         let fail = |out: &mut [f64]| out.iter_mut().for_each(|x| *x = f64::NAN);
         let lu = Resolvent::new(self, w);
         let inv_pi = 1.0 / core::f64::consts::PI;
-        let k = INTEGRAND_ROUNDING;
         // real and imaginary parts, and |re| + |im| (bounds the modulus within sqrt 2, no hypot)
         let split = |g: &SVector<Cx, STATES>| {
             (g.map(|z| z.re), g.map(|z| z.im), g.map(|z| z.re.abs() + z.im.abs()))
         };
-        let mut c_gu: Vec<[(Cx, f64); OUTPUTS]> = Vec::with_capacity(self.us.len());
-        for u in &self.us {
-            let Some(g) = lu.solve(self, &u.map(|x| Cx::new(x, 0.0))) else {
-                return fail(out);
-            };
-            // C_l G u_k and its size, shared by the sources and the coefficients of a corner
-            let (re, im, ab) = split(&g);
-            let (cr, ci, ca) = (self.rmat * re, self.rmat * im, self.rabs * ab);
-            c_gu.push(core::array::from_fn(|l| (Cx::new(cr[l], ci[l]), ca[l])));
-        }
         let delay = Cx::new(0.0, -w * self.tau).exp();
         let modulus = |z: Cx| z.norm_sqr().sqrt();
+        // the sources' solves, refined: their corrections give the factors' relative accuracy
+        let mut solved = Vec::with_capacity(self.sources.len());
+        let mut rel = 0.0_f64;
         for (bf, br) in &self.sources {
             let b: SVector<Cx, STATES> =
                 bf.map(|x| Cx::new(x, 0.0)) + br.map(|x| Cx::new(x, 0.0)) * delay;
-            let Some(g) = lu.solve(self, &b) else {
+            let Some((g, eg)) = lu.solve(self, &b, None) else {
                 return fail(out);
             };
+            let gs: f64 = g.iter().map(|z| z.re.abs() + z.im.abs()).sum();
+            rel = rel.max(eg.sum() / gs.max(f64::MIN_POSITIVE));
+            solved.push((g, eg));
+        }
+        let mut c_gu: Vec<[(Cx, f64, f64); OUTPUTS]> = Vec::with_capacity(self.us.len());
+        for u in &self.us {
+            let Some((g, eg)) = lu.solve(self, &u.map(|x| Cx::new(x, 0.0)), Some(4.0 * rel)) else {
+                return fail(out);
+            };
+            // C_l G u_k, its size and its error bound, shared by the sources and the
+            // coefficients of a corner
+            let (re, im, ab) = split(&g);
+            let (cr, ci, ca) = (self.rmat * re, self.rmat * im, self.rabs * ab);
+            let ce = self.rabs * eg;
+            c_gu.push(core::array::from_fn(|l| {
+                (Cx::new(cr[l], ci[l]), ca[l], ce[l] + DOT_ROUNDING * ca[l])
+            }));
+        }
+        for (g, eg) in solved {
             let (re, im, ab) = split(&g);
             let (yr, yi, sz) = (self.rmat * re, self.rmat * im, self.rabs * ab);
+            // |y_l - computed| <= |C_l| |error of g| + the dot product's rounding
+            let ey = self.rabs * eg + sz * DOT_ROUNDING;
             for l in 0..OUTPUTS {
                 let y2 = yr[l] * yr[l] + yi[l] * yi[l];
                 out[l] += y2 * inv_pi;
-                round[l] += (k * y2 + (k * sz[l]).powi(2)) * inv_pi;
+                round[l] += (2.0 * y2.sqrt() * ey[l] + ey[l] * ey[l]) * inv_pi;
             }
             for (j, d) in self.dirs.iter().enumerate() {
                 // G A_j g = scale (G u) (v^T g); C_lj g = mu_l (v^T g) where C_lj = mu_l v^T
                 let vg0 = Cx::new(d.v.dot(&re), d.v.dot(&im));
                 let vs0 = d.v.abs().dot(&ab);
+                let ev = d.v.abs().dot(&eg) + DOT_ROUNDING * vs0;
                 let vg = vg0 * d.scale;
                 for l in 0..OUTPUTS {
-                    let (cu, su) = c_gu[d.u][l];
-                    let (mut dy, mut dsz) = (cu * vg, su * modulus(vg));
+                    let (cu, _, eu) = c_gu[d.u][l];
+                    // dy and a bound on its error: (cu + e)(vg + e') - cu vg
+                    let mut dy = cu * vg;
+                    let mut edy = eu * modulus(vg) + modulus(cu) * ev * d.scale.abs();
                     match d.along_v[l] {
                         Some(mu) => {
                             dy += vg0 * mu;
-                            dsz += mu.abs() * vs0;
+                            edy += mu.abs() * ev;
                         }
                         None => {
                             let r = &d.rows[l];
                             dy += Cx::new(r.dot(&re), r.dot(&im));
-                            dsz += r.abs().dot(&ab);
+                            edy += r.abs().dot(&eg) + DOT_ROUNDING * r.abs().dot(&ab);
                         }
                     }
                     let y = Cx::new(yr[l], yi[l]);
                     let at = OUTPUTS + OUTPUTS * j + l;
                     out[at] += 2.0 * (y.conj() * dy).re * inv_pi;
-                    round[at] += 2.0 * k * (modulus(y) * modulus(dy) + k * sz[l] * dsz) * inv_pi;
+                    round[at] += 2.0 * (modulus(y) * edy + modulus(dy) * ey[l]) * inv_pi;
                 }
             }
         }
-    }
-
-    /// The largest pole modulus `rad/s` (the scale of the open band's map).
-    fn largest_pole(&self) -> f64 {
-        self.a.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max)
     }
 
     fn breaks(&self) -> Result<Vec<f64>, ModelError> {
@@ -302,6 +350,7 @@ impl FrequencySystem {
 }
 
 /// The band variances and, with `gradients`, their derivatives.
+#[allow(clippy::too_many_arguments)]
 fn band_values(
     car: &FullCar,
     dampers: &[Damping; 4],
@@ -310,6 +359,7 @@ fn band_values(
     speed: f64,
     band: Band,
     gradients: bool,
+    select: &[bool; OUTPUTS],
 ) -> Result<(FullCarVariances, Option<[FullCarVariances; 8]>), ModelError> {
     let speed = positive("speed", speed)?;
     let exact = |grads: bool| -> Result<(Vec<f64>, Vec<f64>), ModelError> {
@@ -325,42 +375,44 @@ fn band_values(
     let (values, grads) = if band.is_full() {
         exact(gradients)?
     } else {
-        let sys = FrequencySystem::new(car, dampers, coherence, road, speed, gradients)?;
+        let sys = FrequencySystem::new(car, dampers, coherence, road, speed, gradients, select)?;
         let breaks = sys.breaks()?;
-        let q = if !w2.is_finite() {
-            // [w1, inf) by w = w1 + W t / (1 - t), t in [0, 1): the integrand decays at least
-            // as w^-2, so the mapped one stays bounded at t = 1
-            let big = sys.largest_pole().max(w1).max(1.0);
-            let at = |t: f64| w1 + big * t / (1.0 - t);
-            let mapped: Vec<f64> =
-                breaks.iter().filter(|&&x| x > w1).map(|&x| (x - w1) / (x - w1 + big)).collect();
-            gauss_kronrod_adaptive_many(
-                |t, out, round| {
-                    sys.integrand(at(t), out, round);
-                    let jac = big / ((1.0 - t) * (1.0 - t));
-                    out.iter_mut().chain(round.iter_mut()).for_each(|x| *x *= jac);
-                },
-                n,
-                OUTPUTS,
-                (0.0, 1.0),
-                &mapped,
-                QUADRATURE_TOL,
-            )
-        } else if w2 > w1 {
+        let open = !w2.is_finite();
+        // an open band [w1, inf) is the exact full band minus [0, w1): the delayed cross terms
+        // oscillate without end above w1, which no quadrature of the tail resolves cheaply
+        let (full, (lo, hi)) = if open {
+            let (fv, fg) = exact(gradients)?;
+            (fv.into_iter().chain(fg).collect::<Vec<f64>>(), (0.0, w1))
+        } else {
+            (Vec::new(), (w1, w2))
+        };
+        let q = if hi > lo {
             gauss_kronrod_adaptive_many(
                 |w, out, round| sys.integrand(w, out, round),
                 n,
                 OUTPUTS,
-                (w1, w2),
+                (lo, hi),
                 &breaks,
                 QUADRATURE_TOL,
+                &full,
             )
         } else {
             let zero = vec![0.0; n];
             ManyQuadrature { value: zero.clone(), truncation: zero.clone(), rounding: zero }
         };
+        let q = if open {
+            ManyQuadrature { value: full.iter().zip(&q.value).map(|(f, p)| f - p).collect(), ..q }
+        } else {
+            q
+        };
         let mut v = q.value.clone();
         for l in 0..OUTPUTS {
+            if !select[l] {
+                for j in (l..n).step_by(OUTPUTS) {
+                    v[j] = f64::NAN;
+                }
+                continue;
+            }
             let (value, t, r) = (v[l], q.truncation[l], q.rounding[l]);
             if value.abs() <= r && t <= r {
                 // zero within the round-off of its terms (e.g. the roll on identical paths)
@@ -375,7 +427,7 @@ fn band_values(
         }
         for j in OUTPUTS..n {
             let (g, bound, value) = (v[j], q.truncation[j] + q.rounding[j], v[j % OUTPUTS]);
-            if value == 0.0 {
+            if value == 0.0 || !select[j % OUTPUTS] {
                 continue;
             }
             let scale = g.abs() + value / 1000.0;
@@ -409,7 +461,7 @@ pub fn full_car_band_variances(
     speed: f64,
     band: Band,
 ) -> Result<FullCarVariances, ModelError> {
-    band_values(car, dampers, road, coherence, speed, band, false).map(|(v, _)| v)
+    band_values(car, dampers, road, coherence, speed, band, false, &[true; OUTPUTS]).map(|(v, _)| v)
 }
 
 /// [`full_car_band_variances`] and their exact derivatives in the eight corner coefficients
@@ -426,6 +478,40 @@ pub fn full_car_band_variance_gradients(
     speed: f64,
     band: Band,
 ) -> Result<(FullCarVariances, [FullCarVariances; 8]), ModelError> {
-    let (v, g) = band_values(car, dampers, road, coherence, speed, band, true)?;
+    let (v, g) = band_values(car, dampers, road, coherence, speed, band, true, &[true; OUTPUTS])?;
     g.map(|g| (v, g)).ok_or(ModelError::Unstable { detail: "no gradients" })
+}
+
+/// The band variances of the outputs `outputs` only (indices in [`FullCarVariances::to_vec`]'s
+/// order) and, with `gradients`, their derivatives in the eight corner coefficients
+/// (`result.1[i][j]`: output `outputs[i]`, coefficient `j`): the quadrature steers by these
+/// outputs alone (a design needs its objective in the band, not all twenty).
+///
+/// # Errors
+/// As [`full_car_band_variance_gradients`]; [`ModelError::NonPositiveParameter`] naming
+/// `outputs` for an index of 20 or more.
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
+pub fn full_car_band_selected(
+    car: &FullCar,
+    dampers: &[Damping; 4],
+    road: &Road,
+    coherence: TrackCoherence,
+    speed: f64,
+    band: Band,
+    outputs: &[usize],
+    gradients: bool,
+) -> Result<(Vec<f64>, Vec<[f64; 8]>), ModelError> {
+    let mut select = [false; OUTPUTS];
+    for &o in outputs {
+        *select
+            .get_mut(o)
+            .ok_or(ModelError::NonPositiveParameter { field: "outputs", value: o as f64 })? = true;
+    }
+    let (v, g) = band_values(car, dampers, road, coherence, speed, band, gradients, &select)?;
+    let values = v.to_vec();
+    let grads = g.map_or_else(Vec::new, |g| {
+        let g: Vec<Vec<f64>> = g.iter().map(FullCarVariances::to_vec).collect();
+        outputs.iter().map(|&o| core::array::from_fn(|j| g[j][o])).collect()
+    });
+    Ok((outputs.iter().map(|&o| values[o]).collect(), grads))
 }

@@ -8,8 +8,8 @@ mod mechanics;
 mod model;
 
 pub use band::{
-    FULL_CAR_BAND_ACCEPT, FULL_CAR_BAND_GRADIENT_ACCEPT, full_car_band_variance_gradients,
-    full_car_band_variances,
+    FULL_CAR_BAND_ACCEPT, FULL_CAR_BAND_GRADIENT_ACCEPT, full_car_band_selected,
+    full_car_band_variance_gradients, full_car_band_variances,
 };
 pub use mechanics::{FULL_CAR_STATES, FullCarMechanics, FullCarState};
 pub use model::{

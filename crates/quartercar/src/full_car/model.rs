@@ -425,6 +425,11 @@ impl FullCarVariances {
         v
     }
 
+    /// The variances from their values in [`FullCarVariances::to_vec`]'s order.
+    pub fn from_values(v: &[f64; FULL_CAR_OUTPUTS]) -> Self {
+        Self::from_slice(v)
+    }
+
     pub(crate) fn from_slice(v: &[f64]) -> Self {
         Self {
             heave_accel: v[0],

@@ -191,10 +191,12 @@ fn kronrod21_many(
 
 /// `int_a^b f_i(x) dx` for the `n` components of `f` (which writes their values and rounding
 /// bounds into its slices) on shared nodes: split at `breaks`, then the subinterval whose error
-/// estimate is largest against its component's tolerance (`rel_tol` of that component's
-/// integral; only the first `steer` components steer, the rest are integrated on their nodes)
-/// is bisected until every steering component meets its tolerance or [`MAX_INTERVALS`] is
-/// reached.
+/// estimate is largest against its component's tolerance is bisected until every steering
+/// component meets its tolerance or [`MAX_INTERVALS`] is reached. Only the first `steer`
+/// components steer (the rest are integrated on their nodes); component `i`'s tolerance is
+/// `rel_tol |offsets_i - integral_i|` (`offsets` empty: 0), never below its rounding: with the
+/// exact integral over a larger range as the offset, the tolerance is relative to the
+/// remainder `offset - integral` that the caller wants.
 pub(crate) fn gauss_kronrod_adaptive_many(
     f: impl Fn(f64, &mut [f64], &mut [f64]),
     n: usize,
@@ -202,8 +204,10 @@ pub(crate) fn gauss_kronrod_adaptive_many(
     (a, b): (f64, f64),
     breaks: &[f64],
     rel_tol: f64,
+    offsets: &[f64],
 ) -> ManyQuadrature {
     let steer = steer.min(n);
+    let offset = |i: usize| offsets.get(i).copied().unwrap_or(0.0);
     let mut cuts: Vec<f64> = core::iter::once(a)
         .chain(breaks.iter().copied().filter(|&x| x > a && x < b))
         .chain(core::iter::once(b))
@@ -222,7 +226,7 @@ pub(crate) fn gauss_kronrod_adaptive_many(
         // a component's tolerance: rel_tol of its integral, but never below its rounding
         let tol: Vec<f64> = (0..steer)
             .map(|i| {
-                let v = parts.iter().map(|p| p.2[i]).sum::<f64>().abs();
+                let v = (offset(i) - parts.iter().map(|p| p.2[i]).sum::<f64>()).abs();
                 let r: f64 = parts.iter().map(|p| p.4[i]).sum();
                 (rel_tol * v).max(r)
             })

@@ -1,0 +1,485 @@
+//! The paper's problem on the full car (issue 13, `docs/model.md` §15.5): per road and band, the
+//! coefficients of each axle `(c1_front, c2_front, c1_rear, c2_rear)` (left and right alike)
+//! that minimise the band's objective on the FULL car's own band variances (§15.3: pitch and
+//! roll coupling, the rear wheels on the front wheels' delayed paths), under the band's paper
+//! constraints (23)-(26) at every corner, by the project's SQP with the exact gradients.
+//!
+//! Objectives: `sprung_accel` is the seat's vertical acceleration; `dynamic_load`,
+//! `rattle_space` and `tyre_deflection` are the mean over the corners of the corner's variance
+//! (the tyre deflection is the dynamic load times the static deflection). Constraints, as the
+//! quarter car's (`BandProblem`, RMS over the full band by default): (23) `F_i <= Fd_max` and
+//! (24) `F_i >= Fd_min + c_off RMS(v_rel,i)` with `F_i = c1 RMS(v_rel,i) + c2 RMS(v_body,i)`;
+//! (25) `RMS(travel_i) <= rattle_space`; (26) `RMS(dynamic load_i) <= 1` (the tyre deflection
+//! below the static one). The car is left-right symmetric, so the left corners' constraints are
+//! the right ones'. Starts: the axle quarter cars' optima of the same cell (a warm start from
+//! [`crate::full_car_loop::axle_schedules`]) and a soft-skyhook point of the box, or without a
+//! warm start two points of the box.
+//!
+//! Bounds: `c2` in `[0, c_max]`, `c1` in `[damper_c_min, c_max]`: unlike the quarter car, the
+//! full car needs relative damping at its corners, since in the wheels' warp mode (the four
+//! wheels moving so that the three body coordinates stay still) the skyhook term sees no body
+//! velocity; with `c1 = 0` that mode is undamped and the variances infinite. `damper_c_min` is
+//! the damper's softest slope, which a real damper always gives.
+
+use nalgebra::{DMatrix, DVector};
+use semiactive_optimizer::sqp::{
+    Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient,
+    MinimizeError, NonlinearProgram, Objective, ProblemSize, SolveError, SqpStatus, minimize,
+};
+use semiactive_quartercar::full_car::{
+    FULL_CAR_OUTPUTS, FullCar, FullCarVariances, TrackCoherence, full_car_band_selected,
+    full_car_band_variance_gradients, full_car_band_variances, full_car_variance_gradients,
+    full_car_variances,
+};
+use semiactive_quartercar::{Damping, ModelError, Output, QuarterCar, Road};
+
+use crate::{BandPolicy, DampingConstraint, DampingError, DampingSettings, NamedRoad, RmsScope};
+
+/// Variables in `kNs/m`.
+const SCALE: f64 = 1000.0;
+/// The corners whose constraints are imposed (front left, rear left: the car is symmetric).
+const CONSTRAINED: [usize; 2] = [0, 2];
+/// A margin below this is a violated constraint.
+const FEASIBLE: f64 = -1e-6;
+
+/// One cell of the full car's design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullCarBandDesign {
+    /// `(c1, c2)` of the front corners `Ns/m`.
+    pub front: (f64, f64),
+    /// `(c1, c2)` of the rear corners `Ns/m`.
+    pub rear: (f64, f64),
+    /// The objective's band variance there.
+    pub objective: f64,
+    /// The SQP's outcome of the best start (a status, not an error).
+    pub status: SqpStatus,
+    /// The margins `g >= 0` of the constraints: `(corner, constraint, margin)`, corner 0 front
+    /// left, 2 rear left.
+    pub margins: Vec<(usize, DampingConstraint, f64)>,
+    /// `true` if every margin is at least `-1e-6`.
+    pub feasible: bool,
+}
+
+/// The full car's schedule: a cell per road and band.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullCarSchedule {
+    /// The roads (rows).
+    pub roads: Vec<NamedRoad>,
+    /// The bands (columns).
+    pub policies: Vec<BandPolicy>,
+    /// `cells[road][band]`.
+    pub cells: Vec<Vec<FullCarBandDesign>>,
+}
+
+struct Problem<'a> {
+    car: &'a FullCar,
+    road: &'a Road,
+    coherence: TrackCoherence,
+    policy: &'a BandPolicy,
+    settings: &'a DampingSettings,
+    corner_cars: [QuarterCar; 2],
+    constraints: Vec<(usize, DampingConstraint)>,
+}
+
+/// The mean over the corners, or the seat, of one output's values.
+fn objective_of(o: Output, v: &FullCarVariances) -> Result<f64, DampingError> {
+    let mean = |x: &[f64; 4]| x.iter().sum::<f64>() / 4.0;
+    match o {
+        Output::SprungAccel => Ok(v.seat_accel),
+        Output::DynamicLoad | Output::TyreDeflection => Ok(mean(&v.dynamic_load)),
+        Output::RattleSpace => Ok(mean(&v.rattle)),
+        _ => Err(DampingError::InvalidSetting {
+            field: "objective",
+            value: f64::NAN,
+            reason: "the full car's design minimises sprung_accel (the seat), dynamic_load, \
+                     tyre_deflection or rattle_space",
+        }),
+    }
+}
+
+/// The outputs (in `FullCarVariances::to_vec` order) an objective reads.
+fn objective_outputs(o: Output) -> Vec<usize> {
+    match o {
+        Output::SprungAccel => vec![3],
+        Output::RattleSpace => (4..8).collect(),
+        _ => (8..12).collect(),
+    }
+}
+
+impl Problem<'_> {
+    fn dampers(x: &DVector<f64>) -> Result<[Damping; 4], ModelError> {
+        let f = Damping::new(SCALE * x[0], SCALE * x[1])?;
+        let r = Damping::new(SCALE * x[2], SCALE * x[3])?;
+        Ok([f, f, r, r])
+    }
+
+    /// The objective's variances (over the band) and the constraints' (over the scope), with
+    /// the gradients in the eight corner coefficients if asked.
+    #[allow(clippy::type_complexity)]
+    fn variances(
+        &self,
+        d: &[Damping; 4],
+        derivatives: bool,
+    ) -> Result<
+        (
+            FullCarVariances,
+            FullCarVariances,
+            Option<([FullCarVariances; 8], [FullCarVariances; 8])>,
+        ),
+        ModelError,
+    > {
+        let (s, car, road, coh) = (self.settings.speed, self.car, self.road, self.coherence);
+        let band = self.policy.band;
+        let full_scope = self.settings.constraint_rms == RmsScope::FullBand;
+        if full_scope && !band.is_full() {
+            // the objective's outputs alone over the band (the quadrature steers by them), the
+            // constraints' exactly over the full band
+            let outputs = objective_outputs(self.policy.objective);
+            let (sv, sg) =
+                full_car_band_selected(car, d, road, coh, s, band, &outputs, derivatives)?;
+            let mut values = [f64::NAN; FULL_CAR_OUTPUTS];
+            let mut grads = [[f64::NAN; FULL_CAR_OUTPUTS]; 8];
+            for (k, &o) in outputs.iter().enumerate() {
+                values[o] = sv[k];
+                if let Some(g) = sg.get(k) {
+                    for j in 0..8 {
+                        grads[j][o] = g[j];
+                    }
+                }
+            }
+            let vb = FullCarVariances::from_values(&values);
+            if derivatives {
+                let (vc, gc) = full_car_variance_gradients(car, d, road, coh, s)?;
+                let gb = grads.map(|g| FullCarVariances::from_values(&g));
+                Ok((vb, vc, Some((gb, gc))))
+            } else {
+                Ok((vb, full_car_variances(car, d, road, coh, s)?, None))
+            }
+        } else if derivatives {
+            let (vb, gb) = full_car_band_variance_gradients(car, d, road, coh, s, band)?;
+            Ok((vb, vb, Some((gb, gb))))
+        } else {
+            let vb = full_car_band_variances(car, d, road, coh, s, band)?;
+            Ok((vb, vb, None))
+        }
+    }
+
+    /// A constraint's margin at corner `i` from the variances `v` and the corner's coefficients
+    /// `(c1, c2)`, and (with `g`, the variances' derivatives in one axle's `(c1, c2)`; `own_axle`
+    /// if that is the corner's) its derivatives in that axle's `(c1, c2)`:
+    /// `(margin, [d/dc1, d/dc2])`.
+    fn margin(
+        &self,
+        i: usize,
+        c: DampingConstraint,
+        (c1, c2): (f64, f64),
+        v: &FullCarVariances,
+        g: Option<[&FullCarVariances; 2]>,
+        own_axle: bool,
+    ) -> (f64, [f64; 2]) {
+        let rms = |var: f64| var.max(0.0).sqrt();
+        // d sqrt(x) = dx / (2 sqrt(x))
+        let d_rms = |var: f64, dvar: f64| if var > 0.0 { dvar / (2.0 * var.sqrt()) } else { 0.0 };
+        let pick = |x: &FullCarVariances, which: u8| match which {
+            0 => x.rel_velocity[i],
+            1 => x.body_velocity[i],
+            2 => x.rattle[i],
+            _ => x.dynamic_load[i],
+        };
+        let s = self.settings;
+        let car = &self.corner_cars[i / 2];
+        let (rv, bv) = (rms(pick(v, 0)), rms(pick(v, 1)));
+        let force = c1 * rv + c2 * bv;
+        let d_of = |which: u8| -> [f64; 2] {
+            g.map_or([0.0; 2], |g| {
+                [d_rms(pick(v, which), pick(g[0], which)), d_rms(pick(v, which), pick(g[1], which))]
+            })
+        };
+        let (drv, dbv) = (d_of(0), d_of(1));
+        // the corner's own coefficients also enter the force explicitly
+        let (e1, e2) = if own_axle { (rv, bv) } else { (0.0, 0.0) };
+        let d_force = [e1 + c1 * drv[0] + c2 * dbv[0], c1 * drv[1] + e2 + c2 * dbv[1]];
+        match c {
+            DampingConstraint::ForceMax => (1.0 - force / s.fd_max, d_force.map(|d| -d / s.fd_max)),
+            DampingConstraint::ForceMin => {
+                let limit = s.fd_min + s.c_off * rv;
+                let d_limit = drv.map(|d| s.c_off * d);
+                let ratio = force / limit;
+                let d = [0, 1].map(|k| (d_force[k] - ratio * d_limit[k]) / limit);
+                (ratio - 1.0, d)
+            }
+            DampingConstraint::RattleSpace => {
+                let l = car.rattle_space();
+                (1.0 - rms(pick(v, 2)) / l, d_of(2).map(|d| -d / l))
+            }
+            DampingConstraint::TyreDeflection => (1.0 - rms(pick(v, 3)), d_of(3).map(|d| -d)),
+        }
+    }
+}
+
+impl ProblemSize for Problem<'_> {
+    type Error = ModelError;
+    fn num_variables(&self) -> usize {
+        4
+    }
+    fn num_inequalities(&self) -> usize {
+        self.constraints.len()
+    }
+}
+
+impl Objective for Problem<'_> {
+    fn objective(&self, x: &DVector<f64>) -> Result<f64, ModelError> {
+        let mut e = Evaluation::zeros(4, self.constraints.len(), 0);
+        self.evaluate(x, EvaluationRequest::Values, &mut e)?;
+        Ok(e.objective)
+    }
+}
+
+impl Gradient for Problem<'_> {
+    fn gradient(&self, x: &DVector<f64>, g: &mut DVector<f64>) -> Result<(), ModelError> {
+        let mut e = Evaluation::zeros(4, self.constraints.len(), 0);
+        self.evaluate(x, EvaluationRequest::Derivatives, &mut e)?;
+        g.copy_from(&e.gradient);
+        Ok(())
+    }
+}
+
+impl Constraints for Problem<'_> {
+    fn inequalities(&self, x: &DVector<f64>, v: &mut DVector<f64>) -> Result<(), ModelError> {
+        let mut e = Evaluation::zeros(4, self.constraints.len(), 0);
+        self.evaluate(x, EvaluationRequest::Values, &mut e)?;
+        v.copy_from(&e.inequalities);
+        Ok(())
+    }
+}
+
+impl ConstraintJacobian for Problem<'_> {
+    fn inequality_jacobian(
+        &self,
+        x: &DVector<f64>,
+        j: &mut DMatrix<f64>,
+    ) -> Result<(), ModelError> {
+        let mut e = Evaluation::zeros(4, self.constraints.len(), 0);
+        self.evaluate(x, EvaluationRequest::Derivatives, &mut e)?;
+        j.copy_from(&e.inequality_jacobian);
+        Ok(())
+    }
+}
+
+impl Bounds for Problem<'_> {
+    fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
+        let c1_min = self.settings.damper_c_min / SCALE;
+        lower.copy_from_slice(&[c1_min, 0.0, c1_min, 0.0]);
+        upper.fill(self.settings.c_max / SCALE);
+    }
+}
+
+/// The derivative of a full-car quantity in an axle's coefficient: the sum over the axle's two
+/// corners (`[c1_fl, c2_fl, c1_fr, c2_fr, c1_rl, ...]`).
+fn axle_derivative(g: &[FullCarVariances; 8], axle: usize, which: usize) -> FullCarVariances {
+    let (a, b) = (&g[4 * axle + which], &g[4 * axle + 2 + which]);
+    let sum: Vec<f64> = a.to_vec().iter().zip(b.to_vec()).map(|(x, y)| x + y).collect();
+    FullCarVariances::from_values(&core::array::from_fn(|k| sum[k]))
+}
+
+impl NonlinearProgram for Problem<'_> {
+    fn evaluate(
+        &self,
+        x: &DVector<f64>,
+        request: EvaluationRequest,
+        out: &mut Evaluation,
+    ) -> Result<(), ModelError> {
+        let d = Self::dampers(x)?;
+        let (vb, vc, g) = match self.variances(&d, request.derivatives()) {
+            Ok(v) => v,
+            // an unstable trial point: the line search backs off from a NaN
+            Err(ModelError::Unstable { .. }) => {
+                out.objective = f64::NAN;
+                out.inequalities.fill(f64::NAN);
+                return Ok(());
+            }
+            Err(e) => return Err(e),
+        };
+        // the objective was checked when the problem was built
+        let objective =
+            |v: &FullCarVariances| objective_of(self.policy.objective, v).unwrap_or(f64::NAN);
+        let axle_g = g.as_ref().map(|(gb, gc)| {
+            let per = |g: &[FullCarVariances; 8]| -> [[FullCarVariances; 2]; 2] {
+                [0, 1].map(|axle| [0, 1].map(|w| axle_derivative(g, axle, w)))
+            };
+            (per(gb), per(gc))
+        });
+        if request.values() {
+            out.objective = objective(&vb);
+        }
+        for (k, &(i, c)) in self.constraints.iter().enumerate() {
+            let axle = i / 2;
+            let cc = (SCALE * x[2 * axle], SCALE * x[2 * axle + 1]);
+            if request.values() {
+                out.inequalities[k] = self.margin(i, c, cc, &vc, None, true).0;
+            }
+            if let Some((_, gc)) = &axle_g {
+                for (a, ga) in gc.iter().enumerate() {
+                    let (_, dm) = self.margin(i, c, cc, &vc, Some([&ga[0], &ga[1]]), a == axle);
+                    out.inequality_jacobian[(k, 2 * a)] = dm[0] * SCALE;
+                    out.inequality_jacobian[(k, 2 * a + 1)] = dm[1] * SCALE;
+                }
+            }
+        }
+        if let Some((gb, _)) = &axle_g {
+            for (axle, ga) in gb.iter().enumerate() {
+                for (w, g) in ga.iter().enumerate() {
+                    out.gradient[2 * axle + w] = objective(g) * SCALE;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The SQP from each of `starts` (`[c1_f, c2_f, c1_r, c2_r]` `Ns/m`, clamped into the box); the
+/// best feasible end, or the least violating if none is.
+fn solve(problem: &Problem<'_>, starts: &[[f64; 4]]) -> Result<FullCarBandDesign, DampingError> {
+    let hi = problem.settings.c_max;
+    let mut best: Option<FullCarBandDesign> = None;
+    for s in starts {
+        if problem.settings.interrupt.requested() {
+            return Err(DampingError::Interrupted);
+        }
+        let lo1 = problem.settings.damper_c_min;
+        let lo = [lo1, 0.0, lo1, 0.0];
+        let x0 = DVector::from_iterator(4, s.iter().zip(lo).map(|(c, l)| c.clamp(l, hi) / SCALE));
+        let sol = match minimize(problem, &x0, problem.settings.sqp.clone()) {
+            Ok(sol) => sol,
+            Err(MinimizeError::Solve(SolveError::Aborted(e))) => return Err(e.into()),
+            Err(_) => continue,
+        };
+        let x = &sol.x;
+        let mut e = Evaluation::zeros(4, problem.constraints.len(), 0);
+        problem.evaluate(x, EvaluationRequest::Values, &mut e)?;
+        if !e.objective.is_finite() {
+            continue;
+        }
+        let margins: Vec<(usize, DampingConstraint, f64)> = problem
+            .constraints
+            .iter()
+            .zip(e.inequalities.iter())
+            .map(|(&(i, c), &m)| (i, c, m))
+            .collect();
+        let feasible = margins.iter().all(|m| m.2 >= FEASIBLE);
+        let violation =
+            |d: &FullCarBandDesign| -> f64 { d.margins.iter().map(|m| (-m.2).max(0.0)).sum() };
+        let candidate = FullCarBandDesign {
+            front: (SCALE * x[0], SCALE * x[1]),
+            rear: (SCALE * x[2], SCALE * x[3]),
+            objective: e.objective,
+            status: sol.status,
+            margins,
+            feasible,
+        };
+        let better = match &best {
+            None => true,
+            Some(b) => match (candidate.feasible, b.feasible) {
+                (true, false) => true,
+                (false, true) => false,
+                (true, true) => candidate.objective < b.objective,
+                (false, false) => violation(&candidate) < violation(b),
+            },
+        };
+        if better {
+            best = Some(candidate);
+        }
+    }
+    best.ok_or(DampingError::Model(ModelError::Unstable {
+        detail: "no SQP start of the full car's design finished",
+    }))
+}
+
+/// The paper's problem for one road and band on the full car (see the module documentation),
+/// each axle's corner of `rattle_space` `m` (its static share of the body,
+/// [`crate::full_car_loop::axle_quarter_cars`]), from `starts` (`[c1_f, c2_f, c1_r, c2_r]`
+/// `Ns/m`) and points of the box (see the module documentation).
+///
+/// # Errors
+/// [`DampingError`] for bad settings, an objective the full car does not have, a bad car or
+/// speed, or an interrupt.
+#[allow(clippy::too_many_arguments)]
+pub fn optimize_full_car_band(
+    car: &FullCar,
+    rattle_space: f64,
+    road: &Road,
+    coherence: TrackCoherence,
+    policy: &BandPolicy,
+    settings: &DampingSettings,
+    starts: &[[f64; 4]],
+) -> Result<FullCarBandDesign, DampingError> {
+    settings.validate()?;
+    objective_of(policy.objective, &FullCarVariances::from_values(&[0.0; FULL_CAR_OUTPUTS]))?;
+    let corner_cars = crate::full_car_loop::axle_quarter_cars(car, rattle_space)?;
+    let active = |c: DampingConstraint| match c {
+        DampingConstraint::ForceMax => settings.fd_max.is_finite(),
+        DampingConstraint::ForceMin => settings.fd_min > 0.0 || settings.c_off > 0.0,
+        _ => true,
+    };
+    let constraints: Vec<(usize, DampingConstraint)> = CONSTRAINED
+        .iter()
+        .flat_map(|&i| policy.constraints.iter().filter(|&c| active(c)).map(move |c| (i, c)))
+        .collect();
+    let problem = Problem { car, road, coherence, policy, settings, corner_cars, constraints };
+    let c = settings.c_max;
+    // the caller's starts, then the box's: a soft-skyhook point always, a hard-damping one
+    // when there is no warm start
+    let mut all: Vec<[f64; 4]> = starts.to_vec();
+    all.push([0.2 * c, 0.5 * c, 0.2 * c, 0.5 * c]);
+    if starts.is_empty() {
+        all.push([0.5 * c, 0.05 * c, 0.5 * c, 0.05 * c]);
+    }
+    solve(&problem, &all)
+}
+
+/// The full car's schedule over `roads` x `policies` at `settings.speed`: each cell by
+/// [`optimize_full_car_band`], warm-started from `warm` (the front and rear axle quarter cars'
+/// schedules of the same roads and bands, e.g. from [`crate::full_car_loop::axle_schedules`]) if
+/// given.
+///
+/// # Errors
+/// As [`optimize_full_car_band`]; [`DampingError::Shape`] if `warm` does not match.
+#[allow(clippy::too_many_arguments)]
+pub fn optimize_full_car_schedule(
+    car: &FullCar,
+    rattle_space: f64,
+    roads: &[NamedRoad],
+    policies: &[BandPolicy],
+    coherence: TrackCoherence,
+    settings: &DampingSettings,
+    warm: Option<&[crate::DampingSchedule; 2]>,
+) -> Result<FullCarSchedule, DampingError> {
+    if let Some(w) = warm
+        && w.iter().any(|s| s.roads.len() != roads.len() || s.policies.len() != policies.len())
+    {
+        return Err(DampingError::Shape("warm: the axle schedules' shape differs".into()));
+    }
+    let mut cells = Vec::with_capacity(roads.len());
+    for (r, road) in roads.iter().enumerate() {
+        let mut row = Vec::with_capacity(policies.len());
+        for (b, policy) in policies.iter().enumerate() {
+            let starts: Vec<[f64; 4]> = warm
+                .and_then(|w| {
+                    let (f, rr) = (w[0].lookup(r, b)?, w[1].lookup(r, b)?);
+                    Some(vec![[f.0, f.1, rr.0, rr.1]])
+                })
+                .unwrap_or_default();
+            row.push(optimize_full_car_band(
+                car,
+                rattle_space,
+                &road.road,
+                coherence,
+                policy,
+                settings,
+                &starts,
+            )?);
+        }
+        cells.push(row);
+    }
+    Ok(FullCarSchedule { roads: roads.to_vec(), policies: policies.to_vec(), cells })
+}

@@ -1,0 +1,142 @@
+//! The paper's problem on the full car: the SQP's optimum per road and band is converged,
+//! feasible and no worse than the best feasible point of a 5^4 grid over the box, with the
+//! constraints (23)-(26) computed here independently from the full car's variances; the
+//! schedule warm-started from the axle quarter cars covers every cell.
+
+use semiactive_design::closed_loop::Damper;
+use semiactive_design::full_car_design::{optimize_full_car_band, optimize_full_car_schedule};
+use semiactive_design::full_car_loop::axle_schedules;
+use semiactive_design::{BandPolicy, DampingSettings, NamedRoad};
+use semiactive_optimizer::sqp::SqpStatus;
+use semiactive_quartercar::full_car::{
+    FullCar, TrackCoherence, full_car_band_selected, full_car_variances,
+};
+use semiactive_quartercar::half_car::HalfCar;
+use semiactive_quartercar::{Damping, QuarterCar, Road};
+
+fn car() -> FullCar {
+    FullCar::from_half_car(&HalfCar::paper_axles(), 450.0, 1.5, 1.48, 0.35).unwrap()
+}
+
+/// `(objective, feasible)` at one point, from the public variances: the seat over the band, the
+/// paper's constraints at the front-left and rear-left corners over the full band.
+fn evaluate(
+    car: &FullCar,
+    road: &Road,
+    policy: &BandPolicy,
+    s: &DampingSettings,
+    x: [f64; 4],
+) -> Option<(f64, bool)> {
+    let (f, r) = (Damping::new(x[0], x[1]).ok()?, Damping::new(x[2], x[3]).ok()?);
+    let d = [f, f, r, r];
+    let coh = TrackCoherence::Independent;
+    let (obj, _) =
+        full_car_band_selected(car, &d, road, coh, s.speed, policy.band, &[3], false).ok()?;
+    let v = full_car_variances(car, &d, road, coh, s.speed).ok()?;
+    let q = QuarterCar::default();
+    let mut ok = true;
+    for (i, (c1, c2)) in [(0, (x[0], x[1])), (2, (x[2], x[3]))] {
+        let force = c1 * v.rel_velocity[i].sqrt() + c2 * v.body_velocity[i].sqrt();
+        for c in policy.constraints.iter() {
+            ok &= match c.name() {
+                "fd_max" => force <= s.fd_max * (1.0 + 1e-6),
+                "fd_min" => force >= s.fd_min * (1.0 - 1e-6),
+                "rattle_space" => v.rattle[i].sqrt() <= q.rattle_space() * (1.0 + 1e-6),
+                _ => v.dynamic_load[i].sqrt() <= 1.0 + 1e-6,
+            };
+        }
+    }
+    Some((obj[0], ok))
+}
+
+#[test]
+fn band_optimum_beats_a_grid_and_is_feasible() {
+    let car = car();
+    let damper = Damper::mr_default();
+    let s = DampingSettings::default().for_damper(damper.dissipative_range());
+    let road = Road::rough();
+    for policy in [BandPolicy::PAPER[1], BandPolicy::PAPER[3]] {
+        let d = optimize_full_car_band(
+            &car,
+            QuarterCar::PAPER_RATTLE_SPACE,
+            &road,
+            TrackCoherence::Independent,
+            &policy,
+            &s,
+            &[],
+        )
+        .unwrap();
+        assert_eq!(d.status, SqpStatus::Converged);
+        assert!(d.feasible, "{:?}", d.margins);
+        let (obj, ok) =
+            evaluate(&car, &road, &policy, &s, [d.front.0, d.front.1, d.rear.0, d.rear.1]).unwrap();
+        assert!(ok, "the independent constraints disagree: {:?}", d.margins);
+        assert!((obj / d.objective - 1.0).abs() < 1e-9);
+        // c1 from the damper's softest slope (the design's bound), c2 from 0
+        let grid = |k: usize, lo: f64| lo + (s.c_max - lo) * k as f64 / 4.0;
+        let mut best = f64::INFINITY;
+        for a in 0..5 {
+            for b in 0..5 {
+                for c in 0..5 {
+                    for e in 0..5 {
+                        let lo = s.damper_c_min;
+                        let x = [grid(a, lo), grid(b, 0.0), grid(c, lo), grid(e, 0.0)];
+                        if let Some((o, true)) = evaluate(&car, &road, &policy, &s, x) {
+                            best = best.min(o);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(best.is_finite(), "no feasible grid point");
+        assert!(d.objective <= best * (1.0 + 1e-6), "{policy:?}: {} vs grid {best}", d.objective);
+    }
+}
+
+#[test]
+fn schedule_covers_every_cell_and_improves_on_the_axle_cars() {
+    let car = car();
+    let damper = Damper::mr_default();
+    let s = DampingSettings::default().for_damper(damper.dissipative_range());
+    let axles =
+        axle_schedules(&car, QuarterCar::PAPER_RATTLE_SPACE, &DampingSettings::default(), &damper)
+            .unwrap();
+    let roads = NamedRoad::paper();
+    let full = optimize_full_car_schedule(
+        &car,
+        QuarterCar::PAPER_RATTLE_SPACE,
+        &roads[..1],
+        &BandPolicy::PAPER,
+        TrackCoherence::Independent,
+        &s,
+        None,
+    )
+    .unwrap();
+    assert_eq!((full.cells.len(), full.cells[0].len()), (1, 4));
+    // a wrong warm start's shape is an error
+    assert!(
+        optimize_full_car_schedule(
+            &car,
+            QuarterCar::PAPER_RATTLE_SPACE,
+            &roads[..1],
+            &BandPolicy::PAPER,
+            TrackCoherence::Independent,
+            &s,
+            Some(&axles.schedules),
+        )
+        .is_err()
+    );
+    for (b, cell) in full.cells[0].iter().enumerate() {
+        assert!(cell.feasible && cell.status == SqpStatus::Converged, "band {b}");
+        // the full car's optimum is at least as good as the axle cars' cell on the full car
+        let (f, r) =
+            (axles.schedules[0].lookup(0, b).unwrap(), axles.schedules[1].lookup(0, b).unwrap());
+        let x = [f.0.max(s.damper_c_min), f.1, r.0.max(s.damper_c_min), r.1];
+        // (8-12 Hz minimises the loads, which evaluate() does not read)
+        if let (true, Some((o, true))) =
+            (b != 2, evaluate(&car, &roads[0].road, &BandPolicy::PAPER[b], &s, x))
+        {
+            assert!(cell.objective <= o * (1.0 + 1e-6), "band {b}: {} vs {o}", cell.objective);
+        }
+    }
+}
