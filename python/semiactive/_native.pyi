@@ -40,6 +40,7 @@ __all__ = [
     "comfort_class",
     "frequency_response",
     "full_car_variances",
+    "full_car_variances_grad",
     "half_car_frequency_response",
     "half_car_variances",
     "half_car_variances_grad",
@@ -270,7 +271,16 @@ def full_car_variances(
     speed: float,
     dampers: Tuple[Tuple[float, float], Tuple[float, float], Tuple[float, float], Tuple[float, float]],
     tracks: str = "independent",
+    band: _Band = None,
 ) -> Dict[str, Any]: ...
+def full_car_variances_grad(
+    car: FullCar,
+    road: Road,
+    speed: float,
+    dampers: Tuple[Tuple[float, float], Tuple[float, float], Tuple[float, float], Tuple[float, float]],
+    tracks: str = "independent",
+    band: _Band = None,
+) -> Dict[str, Tuple[float, List[float]]]: ...
 def half_car_variances(
     car: HalfCar,
     road: Road,
@@ -497,6 +507,7 @@ def full_car_closed_loop_run(
     duration: float = 200.0,
     seed: int = 1,
     rattle_space: float = 0.091,
+    schedule: str = "axles",
 ) -> dict[str, Any]: ...
 def loss_chain_run(
     car: QuarterCar,

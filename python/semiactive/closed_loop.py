@@ -299,6 +299,7 @@ def full_car_closed_loop(
     tracks: str = "independent",
     duration: float = 200.0,
     seed: int = 1,
+    schedule: str = "axles",
 ) -> FullCarLoopResult:
     """Runs the product at every corner of a full car and compares it with the passive dampers
     of equal road holding.
@@ -315,6 +316,9 @@ def full_car_closed_loop(
         tracks: ``"independent"`` or ``"identical"`` left and right wheel paths.
         duration: simulated time [s] (at most 3600; 5 s warm-up).
         seed: road and sensor-noise seed.
+        schedule: ``"axles"`` (each axle's corner designed as a quarter car) or ``"full_car"``
+            (designed on the full car's own band variances, the paper's constraints at every
+            corner; about 1.3 s more).
 
     Raises:
         ParameterError, SettingsError (ValueErrors) for bad input; KeyboardInterrupt on Ctrl-C.
@@ -326,7 +330,8 @@ def full_car_closed_loop(
     seed = _limits.count(seed, "seed", *_limits.SEED_RANGE)
     noise, accel = _sensors(sensors)
     raw = full_car_closed_loop_run(
-        car, road, float(speed), damper, noise, accel, str(tracks), float(duration), int(seed)
+        car, road, float(speed), damper, noise, accel, str(tracks), float(duration), int(seed),
+        0.091, str(schedule),
     )
     return FullCarLoopResult(
         product=dict(raw["product"]),

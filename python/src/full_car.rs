@@ -3,7 +3,8 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use semiactive_quartercar::full_car::{
-    FullCar, TrackCoherence, full_car_variances as rust_variances,
+    FullCar, FullCarVariances, TrackCoherence, full_car_band_variance_gradients,
+    full_car_band_variances,
 };
 use semiactive_quartercar::{Damping, ModelError, Road};
 
@@ -46,17 +47,19 @@ impl PyFullCar {
     }
 }
 
-/// The exact full-band variances of the full car (dict: heave_accel, pitch_accel, roll_accel,
-/// seat_accel, and rattle / dynamic_load / rel_velocity / body_velocity as 4-tuples front-left,
-/// front-right, rear-left, rear-right) with the corner dampers `dampers` = four (c1, c2) [Ns/m] in that order, on `road`
-/// at `speed` [m/s]; `tracks`: "identical" (the same profile under both wheels of an axle) or
-/// "independent" (independent paths, each of the road's spectrum); the rear wheels on the front
-/// ones' paths delayed by the wheelbase over the speed (`docs/model.md` §15).
+/// The variances of the full car (dict: heave_accel, pitch_accel, roll_accel, seat_accel, and
+/// rattle / dynamic_load / rel_velocity / body_velocity as 4-tuples front-left, front-right,
+/// rear-left, rear-right) with the corner dampers `dampers` = four (c1, c2) [Ns/m] in that
+/// order, on `road` at `speed` [m/s], over `band` (None: the full band, exact; a band (f1, f2)
+/// [Hz]: checked quadrature, 1e-9, `docs/model.md` §15.3); `tracks`: "identical" (the same
+/// profile under both wheels of an axle) or "independent" (independent paths, each of the road's
+/// spectrum); the rear wheels on the front ones' paths delayed by the wheelbase over the speed.
 ///
-/// Raises ParameterError (speed, tracks), DampingError (naming the corner), SemiactiveError for an
-/// unstable car.
+/// Raises ParameterError (speed, tracks), DampingError (naming the corner), BandError,
+/// NumericalRangeError (a band value the quadrature cannot deliver to 1e-9), SemiactiveError
+/// for an unstable car.
 #[pyfunction]
-#[pyo3(signature = (car, road, speed, dampers, tracks="independent"))]
+#[pyo3(signature = (car, road, speed, dampers, tracks="independent", band=None))]
 pub fn full_car_variances<'py>(
     py: Python<'py>,
     car: PyRef<'_, PyFullCar>,
@@ -64,25 +67,84 @@ pub fn full_car_variances<'py>(
     speed: f64,
     dampers: [(f64, f64); 4],
     tracks: &str,
+    band: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let coherence = match tracks {
-        "identical" => TrackCoherence::Identical,
-        "independent" => TrackCoherence::Independent,
-        other => {
-            return Err(ParameterError::new_err(format!(
-                "tracks must be \"identical\" or \"independent\", got {other:?}"
-            )));
+    let coherence = coherence_of(tracks)?;
+    let ds = corner_dampers(dampers)?;
+    let band = crate::args::band(band)?;
+    let (car, road): (FullCar, Road) = (car.inner, road.inner);
+    let v = py
+        .detach(|| full_car_band_variances(&car, &ds, &road, coherence, speed, band))
+        .map_err(model_error)?;
+    variances_dict(py, &v)
+}
+
+/// [`full_car_variances`] and the exact derivatives in the eight corner coefficients: a dict
+/// name -> (value, (d/dc1_fl, d/dc2_fl, d/dc1_fr, ..., d/dc2_rr)), the corner outputs per
+/// corner as "rattle_fl", "dynamic_load_rr", ...
+///
+/// Raises as full_car_variances.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, dampers, tracks="independent", band=None))]
+pub fn full_car_variances_grad<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyFullCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    dampers: [(f64, f64); 4],
+    tracks: &str,
+    band: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let coherence = coherence_of(tracks)?;
+    let ds = corner_dampers(dampers)?;
+    let band = crate::args::band(band)?;
+    let (car, road): (FullCar, Road) = (car.inner, road.inner);
+    let (v, g) = py
+        .detach(|| full_car_band_variance_gradients(&car, &ds, &road, coherence, speed, band))
+        .map_err(model_error)?;
+    let d = PyDict::new(py);
+    let values = v.to_vec();
+    let grads: Vec<Vec<f64>> = g.iter().map(|x| x.to_vec()).collect();
+    for (l, name) in output_names().iter().enumerate() {
+        let dl: Vec<f64> = grads.iter().map(|x| x[l]).collect();
+        d.set_item(name, (values[l], dl))?;
+    }
+    Ok(d)
+}
+
+/// The names of the twenty outputs in `FullCarVariances::to_vec` order.
+fn output_names() -> Vec<String> {
+    let mut out: Vec<String> =
+        ["heave_accel", "pitch_accel", "roll_accel", "seat_accel"].map(String::from).to_vec();
+    for q in ["rattle", "dynamic_load", "rel_velocity", "body_velocity"] {
+        for c in ["fl", "fr", "rl", "rr"] {
+            out.push(format!("{q}_{c}"));
         }
-    };
+    }
+    out
+}
+
+fn coherence_of(tracks: &str) -> PyResult<TrackCoherence> {
+    match tracks {
+        "identical" => Ok(TrackCoherence::Identical),
+        "independent" => Ok(TrackCoherence::Independent),
+        other => Err(ParameterError::new_err(format!(
+            "tracks must be \"identical\" or \"independent\", got {other:?}"
+        ))),
+    }
+}
+
+fn corner_dampers(dampers: [(f64, f64); 4]) -> PyResult<[Damping; 4]> {
     let names = ["front_left", "front_right", "rear_left", "rear_right"];
     let mut ds = [Damping::passive(1.0).map_err(model_error)?; 4];
     for ((slot, (c1, c2)), name) in ds.iter_mut().zip(dampers).zip(names) {
         *slot = Damping::new(c1, c2)
             .map_err(|e: ModelError| DampingError::new_err(format!("dampers[{name}]: {e}")))?;
     }
-    let (car, road): (FullCar, Road) = (car.inner, road.inner);
-    let v =
-        py.detach(|| rust_variances(&car, &ds, &road, coherence, speed)).map_err(model_error)?;
+    Ok(ds)
+}
+
+fn variances_dict<'py>(py: Python<'py>, v: &FullCarVariances) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("heave_accel", v.heave_accel)?;
     d.set_item("pitch_accel", v.pitch_accel)?;

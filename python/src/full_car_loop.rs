@@ -3,12 +3,13 @@
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use semiactive_design::DampingSettings;
 use semiactive_design::controller_design::DesignError;
+use semiactive_design::full_car_design::optimize_full_car_schedule;
 use semiactive_design::full_car_loop::{
     FullCarLoopError, FullCarLoopOptions, FullCarRun, MAX_FULL_CAR_DURATION_S, axle_schedules,
-    full_car_closed_loop,
+    full_car_closed_loop, full_car_configs,
 };
+use semiactive_design::{BandPolicy, DampingSettings, NamedRoad};
 use semiactive_quartercar::full_car::TrackCoherence;
 use semiactive_quartercar::simulation::SimulationError;
 
@@ -36,9 +37,11 @@ fn run_dict<'py>(py: Python<'py>, r: &FullCarRun) -> PyResult<Bound<'py, PyDict>
 /// dampers per axle of equal road holding (dict: product, passive_match_run (simulated runs:
 /// seat_accel, seat_weighted, heave/pitch/roll_accel, load, rattle, road_holding, rel_error),
 /// passive_match (c_front, c_rear, seat_accel, road_holding, beyond), comfort_gain,
-/// weighted_gain, schedules (front and rear cells, (c1, c2) per road and band)).
+/// weighted_gain, schedules (front and rear cells, (c1, c2) per road and band)); `schedule`:
+/// "axles" (each axle's corner as a quarter car) or "full_car" (designed on the full car's own
+/// band variances, `docs/model.md` §15.5).
 #[pyfunction]
-#[pyo3(signature = (car, road, speed, damper, rel_displacement_noise_m, body_accelerometer, tracks="independent", duration=200.0, seed=1, rattle_space=0.091))]
+#[pyo3(signature = (car, road, speed, damper, rel_displacement_noise_m, body_accelerometer, tracks="independent", duration=200.0, seed=1, rattle_space=0.091, schedule="axles"))]
 #[allow(clippy::too_many_arguments)]
 pub fn full_car_closed_loop_run<'py>(
     py: Python<'py>,
@@ -52,7 +55,17 @@ pub fn full_car_closed_loop_run<'py>(
     duration: f64,
     seed: u64,
     rattle_space: f64,
+    schedule: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let on_full_car = match schedule {
+        "axles" => false,
+        "full_car" => true,
+        other => {
+            return Err(ParameterError::new_err(format!(
+                "schedule must be \"axles\" or \"full_car\", got {other:?}"
+            )));
+        }
+    };
     let coherence = match tracks {
         "identical" => TrackCoherence::Identical,
         "independent" => TrackCoherence::Independent,
@@ -73,21 +86,54 @@ pub fn full_car_closed_loop_run<'py>(
     let poll = crate::interrupt::SignalPoll::new();
     let out = py.detach(|| {
         let axles = axle_schedules(&car, rattle_space, &DampingSettings::default(), &damper)?;
+        let full = if on_full_car {
+            let settings = DampingSettings::default().for_damper(damper.dissipative_range());
+            let fs = optimize_full_car_schedule(
+                &car,
+                rattle_space,
+                &NamedRoad::paper(),
+                &BandPolicy::PAPER,
+                coherence,
+                &settings,
+                Some(&axles.schedules),
+            )?;
+            Some((full_car_configs(&axles, &fs, &damper)?, fs))
+        } else {
+            None
+        };
+        let configs = full.as_ref().map_or(&axles.configs, |f| &f.0);
         let r = full_car_closed_loop(
             &car,
             &road,
             speed,
             coherence,
-            &axles.configs,
+            configs,
             &damper,
             &sensors,
             (200.0, 6000.0),
             &options,
             &|| poll.poll(),
         )?;
-        Ok::<_, FullCarLoopError>((axles, r))
+        let cells: [Vec<Vec<(f64, f64)>>; 2] = match &full {
+            Some((_, fs)) => [0, 1].map(|axle| {
+                fs.cells
+                    .iter()
+                    .map(|row| {
+                        row.iter().map(|c| if axle == 0 { c.front } else { c.rear }).collect()
+                    })
+                    .collect()
+            }),
+            None => [0, 1].map(|axle| {
+                axles.schedules[axle]
+                    .cells
+                    .iter()
+                    .map(|row| row.iter().map(|c| (c.c1, c.c2)).collect())
+                    .collect()
+            }),
+        };
+        Ok::<_, FullCarLoopError>((cells, r))
     });
-    let (axles, r) = match out {
+    let (cells, r) = match out {
         Err(FullCarLoopError::Design(DesignError::Simulation(SimulationError::Interrupted))) => {
             return Err(poll.take_error());
         }
@@ -110,10 +156,8 @@ pub fn full_car_closed_loop_run<'py>(
     d.set_item("comfort_gain", r.comfort_gain)?;
     d.set_item("weighted_gain", r.weighted_gain)?;
     let schedules = PyDict::new(py);
-    for (name, s) in ["front", "rear"].iter().zip(axles.schedules.iter()) {
-        let cells: Vec<Vec<(f64, f64)>> =
-            s.cells.iter().map(|row| row.iter().map(|c| (c.c1, c.c2)).collect()).collect();
-        schedules.set_item(*name, cells)?;
+    for (name, c) in ["front", "rear"].iter().zip(cells) {
+        schedules.set_item(*name, c)?;
     }
     d.set_item("schedules", schedules)?;
     Ok(d)

@@ -55,7 +55,7 @@ mod _native {
     #[pymodule_export]
     use crate::frequency_response::frequency_response;
     #[pymodule_export]
-    use crate::full_car::{PyFullCar, full_car_variances};
+    use crate::full_car::{PyFullCar, full_car_variances, full_car_variances_grad};
     #[pymodule_export]
     use crate::full_car_loop::full_car_closed_loop_run;
     #[pymodule_export]

@@ -154,3 +154,39 @@ def test_full_car_closed_loop() -> None:
         sa.full_car_closed_loop(car, "asphalt", 20.0, duration=10.0)
     with pytest.raises(ValueError, match="speed"):
         sa.full_car_closed_loop(car, "asphalt", -1.0, duration=30.0)
+
+
+def test_full_car_band_variances_and_gradients() -> None:
+    """The paper's bands add up to the full band; gradients against central differences."""
+    car = sa.FullCar.from_half_car(sa.HalfCar())
+    road = sa.Road.concrete()
+    d = ((800.0, 2500.0), (800.0, 2500.0), (1100.0, 1200.0), (1100.0, 1200.0))
+    full = sa.full_car_variances(car, road, 20.0, d)
+    parts = [sa.full_car_variances(car, road, 20.0, d, band=b) for b in sa.PAPER_BANDS]
+    assert math.isclose(sum(p["seat_accel"] for p in parts), full["seat_accel"], rel_tol=1e-8)
+    assert math.isclose(
+        sum(p["dynamic_load"][2] for p in parts), full["dynamic_load"][2], rel_tol=1e-8
+    )
+    g = sa.full_car_variances_grad(car, road, 20.0, d, band=(4.0, 8.0))
+    value, grads = g["seat_accel"]
+    assert len(grads) == 8 and len(g) == 20
+    h = 0.5
+    up = ((800.0 + h, 2500.0), d[1], d[2], d[3])
+    down = ((800.0 - h, 2500.0), d[1], d[2], d[3])
+    fd = (
+        sa.full_car_variances(car, road, 20.0, up, band=(4.0, 8.0))["seat_accel"]
+        - sa.full_car_variances(car, road, 20.0, down, band=(4.0, 8.0))["seat_accel"]
+    ) / (2 * h)
+    assert math.isclose(grads[0], fd, rel_tol=1e-5)
+    with pytest.raises(ValueError):
+        sa.full_car_variances(car, road, 20.0, d, band=(8.0, 4.0))
+
+
+def test_full_car_closed_loop_with_the_full_car_schedule() -> None:
+    car = sa.FullCar.from_half_car(sa.HalfCar())
+    r = sa.full_car_closed_loop(car, "asphalt", 20.0, duration=40.0, schedule="full_car")
+    assert r.comfort_gain > 0.0
+    # designed on the full car: c1 is at least the damper's softest slope at every cell
+    assert all(c1 >= 250.0 for row in r.schedules["front"] for c1, _ in row)
+    with pytest.raises(sa.ParameterError, match="schedule"):
+        sa.full_car_closed_loop(car, "asphalt", 20.0, duration=30.0, schedule="quarter")
