@@ -56,6 +56,7 @@ from semiactive._native import (
     weighted_accel_variance,
     weighted_accel_variance_grad,
 )
+from semiactive.full_car import FullCarSchedule, full_car_schedule, load_vehicle
 from semiactive.closed_loop import (
     FullCarLoopResult,
     LossChainResult,
@@ -117,6 +118,9 @@ __all__ = [
     "comfort_class",
     "frequency_response",
     "full_car_closed_loop",
+    "full_car_schedule",
+    "FullCarSchedule",
+    "load_vehicle",
     "full_car_variances",
     "full_car_variances_grad",
     "half_car_frequency_response",

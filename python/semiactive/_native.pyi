@@ -46,6 +46,7 @@ __all__ = [
     "half_car_variances_grad",
     "half_car_weighted_seat_variance",
     "full_car_closed_loop_run",
+    "full_car_schedule_run",
     "loss_chain_run",
     "optimize_band",
     "optimize_half_car_axles",
@@ -255,6 +256,26 @@ class HalfCar:
 
 @final
 class FullCar:
+    def __new__(
+        cls,
+        ms: Optional[float] = None,
+        ix: Optional[float] = None,
+        iy: Optional[float] = None,
+        a: Optional[float] = None,
+        b: Optional[float] = None,
+        track_front: Optional[float] = None,
+        track_rear: Optional[float] = None,
+        mu_front: Optional[float] = None,
+        mu_rear: Optional[float] = None,
+        k_front: Optional[float] = None,
+        k_rear: Optional[float] = None,
+        kt_front: Optional[float] = None,
+        kt_rear: Optional[float] = None,
+        seat_x: Optional[float] = None,
+        seat_y: Optional[float] = None,
+    ) -> FullCar: ...
+    @staticmethod
+    def paper_corners() -> FullCar: ...
     @staticmethod
     def from_half_car(
         half: HalfCar,
@@ -508,6 +529,13 @@ def full_car_closed_loop_run(
     seed: int = 1,
     rattle_space: float = 0.091,
     schedule: str = "axles",
+) -> dict[str, Any]: ...
+def full_car_schedule_run(
+    car: FullCar,
+    damper: Damper,
+    tracks: str = "independent",
+    speed: float = 20.0,
+    rattle_space: float = 0.091,
 ) -> dict[str, Any]: ...
 def loss_chain_run(
     car: QuarterCar,

@@ -3,7 +3,7 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use semiactive_quartercar::full_car::{
-    FullCar, FullCarVariances, TrackCoherence, full_car_band_variance_gradients,
+    FullCar, FullCarFields, FullCarVariances, TrackCoherence, full_car_band_variance_gradients,
     full_car_band_variances,
 };
 use semiactive_quartercar::{Damping, ModelError, Road};
@@ -24,6 +24,58 @@ pub struct PyFullCar {
 
 #[pymethods]
 impl PyFullCar {
+    /// A full car from its parameters (SI; each defaults to `FullCar.paper_corners()`'s: the
+    /// paper's Table 1 corner at each corner, 1650 kg, wheelbase 2.7 m, tracks 1.5 / 1.48 m).
+    #[new]
+    #[pyo3(signature = (ms=None, ix=None, iy=None, a=None, b=None, track_front=None,
+        track_rear=None, mu_front=None, mu_rear=None, k_front=None, k_rear=None, kt_front=None,
+        kt_rear=None, seat_x=None, seat_y=None))]
+    #[allow(clippy::too_many_arguments)] // one keyword per physical parameter
+    fn new(
+        ms: Option<f64>,
+        ix: Option<f64>,
+        iy: Option<f64>,
+        a: Option<f64>,
+        b: Option<f64>,
+        track_front: Option<f64>,
+        track_rear: Option<f64>,
+        mu_front: Option<f64>,
+        mu_rear: Option<f64>,
+        k_front: Option<f64>,
+        k_rear: Option<f64>,
+        kt_front: Option<f64>,
+        kt_rear: Option<f64>,
+        seat_x: Option<f64>,
+        seat_y: Option<f64>,
+    ) -> PyResult<Self> {
+        let d = *FullCar::paper_corners().fields();
+        let fields = FullCarFields {
+            ms: ms.unwrap_or(d.ms),
+            ix: ix.unwrap_or(d.ix),
+            iy: iy.unwrap_or(d.iy),
+            a: a.unwrap_or(d.a),
+            b: b.unwrap_or(d.b),
+            track_front: track_front.unwrap_or(d.track_front),
+            track_rear: track_rear.unwrap_or(d.track_rear),
+            mu_front: mu_front.unwrap_or(d.mu_front),
+            mu_rear: mu_rear.unwrap_or(d.mu_rear),
+            k_front: k_front.unwrap_or(d.k_front),
+            k_rear: k_rear.unwrap_or(d.k_rear),
+            kt_front: kt_front.unwrap_or(d.kt_front),
+            kt_rear: kt_rear.unwrap_or(d.kt_rear),
+            seat_x: seat_x.unwrap_or(d.seat_x),
+            seat_y: seat_y.unwrap_or(d.seat_y),
+        };
+        FullCar::new(fields).map(|inner| Self { inner }).map_err(model_error)
+    }
+
+    /// The default: the paper's Table 1 corner at each of the four corners (a stand-in, not a
+    /// published data set).
+    #[staticmethod]
+    fn paper_corners() -> Self {
+        Self { inner: FullCar::paper_corners() }
+    }
+
     /// Two copies of `half` side by side: twice its masses and pitch inertia, roll inertia `ix`
     /// [kg m^2], tracks [m], the seat `seat_y` [m] left of the centre line.
     #[staticmethod]

@@ -162,3 +162,85 @@ pub fn full_car_closed_loop_run<'py>(
     d.set_item("schedules", schedules)?;
     Ok(d)
 }
+
+/// The paper's 3 x 4 schedule designed on the full car's own band variances (`docs/model.md`
+/// §15.5), the coefficients bounded by `damper` at `speed` [m/s], warm-started from the axle
+/// quarter cars: a dict with roads (names), bands ((f1, f2 or None) Hz) and cells[road][band]
+/// = dict(front=(c1, c2), rear=(c1, c2), objective, status, feasible, margins=[(corner,
+/// constraint, margin)]).
+///
+/// Raises ParameterError (tracks, speed), SettingsError, SemiactiveError; KeyboardInterrupt.
+#[pyfunction]
+#[pyo3(signature = (car, damper, tracks="independent", speed=20.0, rattle_space=0.091))]
+pub fn full_car_schedule_run<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyFullCar>,
+    damper: PyRef<'_, PyDamper>,
+    tracks: &str,
+    speed: f64,
+    rattle_space: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let coherence = match tracks {
+        "identical" => TrackCoherence::Identical,
+        "independent" => TrackCoherence::Independent,
+        other => {
+            return Err(ParameterError::new_err(format!(
+                "tracks must be \"identical\" or \"independent\", got {other:?}"
+            )));
+        }
+    };
+    let (car, damper) = (car.inner, damper.inner);
+    let poll = crate::interrupt::SignalPoll::new();
+    let base = DampingSettings { speed, ..DampingSettings::default() };
+    let settings = DampingSettings {
+        interrupt: poll.interrupt(),
+        ..base.clone().for_damper(damper.dissipative_range())
+    };
+    let out = py.detach(|| -> Result<_, FullCarLoopError> {
+        let axles = axle_schedules(&car, rattle_space, &base, &damper)?;
+        Ok(optimize_full_car_schedule(
+            &car,
+            rattle_space,
+            &NamedRoad::paper(),
+            &BandPolicy::PAPER,
+            coherence,
+            &settings,
+            Some(&axles.schedules),
+        )?)
+    });
+    let s = match out {
+        Err(FullCarLoopError::Damping(semiactive_design::DampingError::Interrupted)) => {
+            return Err(poll.take_error());
+        }
+        Err(FullCarLoopError::Design(e)) => return Err(design_error(e)),
+        Err(FullCarLoopError::Model(e)) => return Err(model_error(e)),
+        Err(FullCarLoopError::Damping(e)) => return Err(damping_error(e)),
+        Ok(s) => s,
+    };
+    py.check_signals()?;
+    let d = PyDict::new(py);
+    let roads: Vec<&str> = s.roads.iter().map(|r| r.name.as_str()).collect();
+    d.set_item("roads", roads)?;
+    let bands: Vec<(f64, Option<f64>)> =
+        s.policies.iter().map(|p| crate::args::band_tuple(p.band)).collect();
+    d.set_item("bands", bands)?;
+    let rows = pyo3::types::PyList::empty(py);
+    for row in &s.cells {
+        let cells = pyo3::types::PyList::empty(py);
+        for c in row {
+            let cell = PyDict::new(py);
+            cell.set_item("front", c.front)?;
+            cell.set_item("rear", c.rear)?;
+            cell.set_item("objective", c.objective)?;
+            cell.set_item("status", format!("{:?}", c.status))?;
+            cell.set_item("feasible", c.feasible)?;
+            let margins: Vec<(usize, &str, f64)> =
+                c.margins.iter().map(|(i, k, m)| (*i, k.name(), *m)).collect();
+            cell.set_item("margins", margins)?;
+            cells.append(cell)?;
+        }
+        rows.append(cells)?;
+    }
+    d.set_item("cells", rows)?;
+    Ok(d)
+}

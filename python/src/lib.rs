@@ -57,7 +57,7 @@ mod _native {
     #[pymodule_export]
     use crate::full_car::{PyFullCar, full_car_variances, full_car_variances_grad};
     #[pymodule_export]
-    use crate::full_car_loop::full_car_closed_loop_run;
+    use crate::full_car_loop::{full_car_closed_loop_run, full_car_schedule_run};
     #[pymodule_export]
     use crate::half_car::{
         PyHalfCar, half_car_frequency_response, half_car_variances, half_car_variances_grad,

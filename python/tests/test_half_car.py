@@ -190,3 +190,44 @@ def test_full_car_closed_loop_with_the_full_car_schedule() -> None:
     assert all(c1 >= 250.0 for row in r.schedules["front"] for c1, _ in row)
     with pytest.raises(sa.ParameterError, match="schedule"):
         sa.full_car_closed_loop(car, "asphalt", 20.0, duration=30.0, schedule="quarter")
+
+
+def test_full_car_schedule_and_vehicle_file(tmp_path) -> None:
+    """FullCar from keywords, a vehicle file, the schedule on the full car and the CLI."""
+    import json
+    import subprocess
+    import sys
+
+    assert sa.FullCar() == sa.FullCar.paper_corners()
+    heavy = sa.FullCar(ms=1800.0, track_rear=1.52)
+    assert heavy.to_dict()["ms"] == 1800.0
+    with pytest.raises(ValueError, match="ms"):
+        sa.FullCar(ms=-1.0)
+    f = tmp_path / "car.toml"
+    f.write_text("[full_car]\nms = 1800.0\ntrack_rear = 1.52\nrattle_space = 0.1\n")
+    car, rattle = sa.load_vehicle(f)
+    assert car == heavy and rattle == 0.1
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[full_car]\nmass = 1.0\n")
+    with pytest.raises(sa.ParameterError, match="mass"):
+        sa.load_vehicle(bad)
+    bad.write_text("[full_car]\nms = \"heavy\"\n")
+    with pytest.raises(sa.ParameterError, match="full_car.ms"):
+        sa.load_vehicle(bad)
+    s = sa.full_car_schedule(car)
+    assert len(s.cells) == 3 and all(len(r) == 4 for r in s.cells)
+    assert all(c["feasible"] for row in s.cells for c in row)
+    assert "asphalt" in s.table()
+    out = tmp_path / "out"
+    run = subprocess.run(
+        [sys.executable, "-m", "semiactive", "schedule", "--vehicle", str(f), "--out", str(out)],
+        capture_output=True, text=True, check=False,
+    )
+    assert run.returncode == 0, run.stderr
+    data = json.loads((out / "full_car_schedule.json").read_text())
+    assert data["roads"] == ["asphalt", "concrete", "rough"] and len(data["cells"][0]) == 4
+    run = subprocess.run(
+        [sys.executable, "-m", "semiactive", "schedule", "--vehicle", str(bad), "--out", str(out)],
+        capture_output=True, text=True, check=False,
+    )
+    assert run.returncode != 0 and "Traceback" not in run.stderr

@@ -265,9 +265,30 @@ def _save(fig: Any, path: Path) -> Path:
     return path
 
 
+def _full_car_schedule(args: argparse.Namespace) -> int:
+    """``semiactive schedule --vehicle FILE``: the full car's schedule (designed on its own band
+    variances, per axle) as ``full_car_schedule.json`` in ``--out``."""
+    from semiactive.full_car import full_car_schedule, load_vehicle
+
+    car, rattle = load_vehicle(args.vehicle)
+    s = settings_from_args(args)
+    sched = full_car_schedule(car, speed=s.damping.speed, rattle_space=rattle)
+    print(f"full car (docs/model.md section 15.5), {s.damping.speed:g} m/s, independent wheel "
+          "paths: front / rear (c1, c2) [Ns/m] per road and band (! : infeasible)")
+    print(sched.table())
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "full_car_schedule.json"
+    _write_text(path, sched.to_json() + "\n")
+    print(f"wrote {path}")
+    return 0
+
+
 def schedule(args: argparse.Namespace) -> int:
     """``semiactive schedule``: optimises the schedule of the settings and writes it as JSON,
-    Rust and/or C (``--format``) into ``--out``."""
+    Rust and/or C (``--format``) into ``--out``; with ``--vehicle FILE`` the full car's."""
+    if getattr(args, "vehicle", None):
+        return _full_car_schedule(args)
     s = settings_from_args(args)
     out = Path(args.out)
     sched = _schedule(s, args.quiet)

@@ -77,6 +77,12 @@ def build_parser() -> argparse.ArgumentParser:
         default="all",
         help="export format (all)",
     )
+    p.add_argument(
+        "--vehicle",
+        metavar="FILE",
+        help="a full car's vehicle file (.toml or .json, [full_car] table): its schedule "
+        "designed on the full car, written as full_car_schedule.json",
+    )
     _settings_options(p)
     _optimiser_options(p)
     p.set_defaults(handler=commands.schedule)

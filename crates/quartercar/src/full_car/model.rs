@@ -182,6 +182,34 @@ impl FullCar {
         &self.f
     }
 
+    /// The paper's Table 1 corner at each of the four corners: [`HalfCar::paper_axles`] on each
+    /// side, roll inertia 450 `kg m^2`, tracks 1.5 / 1.48 `m`, the seat 0.35 `m` left of the
+    /// centre line (a stand-in, not a published data set).
+    pub fn paper_corners() -> Self {
+        let h = HalfCar::paper_axles();
+        let f = h.fields();
+        // valid by construction: the half car's positive parameters, the seat inside the track
+        Self {
+            f: FullCarFields {
+                ms: 2.0 * f.ms,
+                ix: 450.0,
+                iy: 2.0 * f.iy,
+                a: f.a,
+                b: f.b,
+                track_front: 1.5,
+                track_rear: 1.48,
+                mu_front: f.mu_front,
+                mu_rear: f.mu_rear,
+                k_front: f.k_front,
+                k_rear: f.k_rear,
+                kt_front: f.kt_front,
+                kt_rear: f.kt_rear,
+                seat_x: f.seat_x,
+                seat_y: 0.35,
+            },
+        }
+    }
+
     /// Corner `c`'s position ahead of the centre of mass `m` (`a` or `-b`).
     pub const fn x(&self, c: Corner) -> f64 {
         if c.front() { self.f.a } else { -self.f.b }
