@@ -231,3 +231,27 @@ def test_full_car_schedule_and_vehicle_file(tmp_path) -> None:
         capture_output=True, text=True, check=False,
     )
     assert run.returncode != 0 and "Traceback" not in run.stderr
+
+
+def test_full_car_band_against_an_independent_scipy_model() -> None:
+    """The band variances against the seven-degree-of-freedom model written independently in
+    benches/full_car_py/band_vs_scipy.py (numpy frequency response, scipy quad): 1e-9."""
+    import importlib.util
+    from pathlib import Path
+
+    from scipy import integrate
+
+    path = Path(__file__).resolve().parents[2] / "benches" / "full_car_py" / "band_vs_scipy.py"
+    spec = importlib.util.spec_from_file_location("band_vs_scipy", path)
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    car = sa.FullCar(ms=1500.0, a=1.2, b=1.5, track_rear=1.52, seat_y=0.3)
+    dampers = [(900.0, 2000.0)] * 2 + [(1200.0, 800.0)] * 2
+    road = sa.Road.concrete()
+    ours = mod.flat(sa.full_car_variances(car, road, 18.0, tuple(dampers), band=(4.0, 8.0)))
+    dens = mod.densities(car, road, 18.0, dampers)
+    w1, w2 = 2 * math.pi * 4.0, 2 * math.pi * 8.0
+    for i in (0, 1, 2, 3, 4, 9, 14, 19):
+        theirs = integrate.quad(lambda w: dens(w)[i], w1, w2, epsrel=1e-11, epsabs=0.0, limit=500)[0]
+        assert math.isclose(ours[i], theirs, rel_tol=1e-9), (i, ours[i], theirs)
