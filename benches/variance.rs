@@ -11,7 +11,7 @@ use semiactive::quartercar::comfort::{
 };
 use semiactive::quartercar::full_car::{
     FullCar, TrackCoherence, full_car_band_variance_gradients, full_car_band_variances,
-    full_car_variance_gradients, full_car_variances,
+    full_car_variance_gradients, full_car_variances, full_car_weighted_seat_gradient,
 };
 use semiactive::quartercar::half_car::{
     HalfCar, half_car_band_variances, half_car_variance_gradients, half_car_variances,
@@ -195,6 +195,19 @@ fn benches(c: &mut Criterion) {
                 TrackCoherence::Independent,
                 black_box(speed),
                 band48,
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("full car, weighted seat a_w^2 (Wk) with the 8 gradients", |b| {
+        b.iter(|| {
+            full_car_weighted_seat_gradient(
+                &full,
+                &corners,
+                &road,
+                TrackCoherence::Independent,
+                black_box(speed),
+                Weighting::Wk,
             )
             .unwrap()
         })

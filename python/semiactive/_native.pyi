@@ -41,6 +41,7 @@ __all__ = [
     "frequency_response",
     "full_car_variances",
     "full_car_variances_grad",
+    "full_car_weighted_seat_variance",
     "half_car_frequency_response",
     "half_car_variances",
     "half_car_variances_grad",
@@ -302,6 +303,14 @@ def full_car_variances_grad(
     tracks: str = "independent",
     band: _Band = None,
 ) -> Dict[str, Tuple[float, List[float]]]: ...
+def full_car_weighted_seat_variance(
+    car: FullCar,
+    road: Road,
+    speed: float,
+    dampers: Tuple[Tuple[float, float], Tuple[float, float], Tuple[float, float], Tuple[float, float]],
+    tracks: str = "independent",
+    weighting: str = "Wk",
+) -> Tuple[float, Tuple[float, float, float, float, float, float, float, float]]: ...
 def half_car_variances(
     car: HalfCar,
     road: Road,

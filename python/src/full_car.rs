@@ -4,7 +4,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use semiactive_quartercar::full_car::{
     FullCar, FullCarFields, FullCarVariances, TrackCoherence, full_car_band_variance_gradients,
-    full_car_band_variances,
+    full_car_band_variances, full_car_weighted_seat_gradient,
 };
 use semiactive_quartercar::{Damping, ModelError, Road};
 
@@ -207,4 +207,30 @@ fn variances_dict<'py>(py: Python<'py>, v: &FullCarVariances) -> PyResult<Bound<
     d.set_item("rel_velocity", v.rel_velocity)?;
     d.set_item("body_velocity", v.body_velocity)?;
     Ok(d)
+}
+
+/// The ISO 2631-1 weighted seat acceleration's variance `a_w^2` [(m/s^2)^2] of the full car
+/// (`Wk`, the default, or `Wd`) and its exact derivatives in the eight corner coefficients
+/// (value, (d/dc1_fl, d/dc2_fl, ..., d/dc2_rr)), exactly with the wheelbase delay
+/// (`docs/model.md` §15.6).
+///
+/// Raises ParameterError (speed, tracks), DampingError, UnknownNameError (weighting),
+/// SemiactiveError for an unstable car.
+#[pyfunction]
+#[pyo3(signature = (car, road, speed, dampers, tracks="independent", weighting="Wk"))]
+pub fn full_car_weighted_seat_variance(
+    py: Python<'_>,
+    car: PyRef<'_, PyFullCar>,
+    road: PyRef<'_, PyRoad>,
+    speed: f64,
+    dampers: [(f64, f64); 4],
+    tracks: &str,
+    weighting: &str,
+) -> PyResult<(f64, [f64; 8])> {
+    let w = crate::comfort::weighting(weighting)?;
+    let coherence = coherence_of(tracks)?;
+    let ds = corner_dampers(dampers)?;
+    let (car, road): (FullCar, Road) = (car.inner, road.inner);
+    py.detach(|| full_car_weighted_seat_gradient(&car, &ds, &road, coherence, speed, w))
+        .map_err(model_error)
 }

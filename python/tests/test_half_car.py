@@ -255,3 +255,16 @@ def test_full_car_band_against_an_independent_scipy_model() -> None:
     for i in (0, 1, 2, 3, 4, 9, 14, 19):
         theirs = integrate.quad(lambda w: dens(w)[i], w1, w2, epsrel=1e-11, epsabs=0.0, limit=500)[0]
         assert math.isclose(ours[i], theirs, rel_tol=1e-9), (i, ours[i], theirs)
+
+
+def test_full_car_weighted_seat() -> None:
+    """a_w^2 of a symmetric full car on identical paths is its half car's; gradients exact."""
+    half = sa.HalfCar()
+    car = sa.FullCar.from_half_car(half, track_rear=1.48)
+    road = sa.Road.concrete()
+    f, r = (800.0, 2500.0), (1100.0, 1200.0)
+    v, g = sa.full_car_weighted_seat_variance(car, road, 20.0, (f, f, r, r), tracks="identical")
+    assert math.isclose(v, sa.half_car_weighted_seat_variance(half, road, 20.0, f, r), rel_tol=1e-9)
+    assert len(g) == 8
+    with pytest.raises(ValueError):
+        sa.full_car_weighted_seat_variance(car, road, 20.0, (f, f, r, r), weighting="Wz")

@@ -9,7 +9,10 @@ use semiactive_design::full_car_loop::{
     FullCarLaw, FullCarLoopError, FullCarLoopOptions, axle_quarter_cars, axle_schedules,
     full_car_closed_loop, simulate_full_car,
 };
-use semiactive_quartercar::full_car::{FullCar, TrackCoherence, full_car_variances};
+use semiactive_quartercar::comfort::Weighting;
+use semiactive_quartercar::full_car::{
+    FullCar, TrackCoherence, full_car_variances, full_car_weighted_seat_variance,
+};
 use semiactive_quartercar::half_car::HalfCar;
 use semiactive_quartercar::simulation::SimulationError;
 use semiactive_quartercar::{Damping, QuarterCar, Road};
@@ -19,8 +22,8 @@ fn car() -> FullCar {
 }
 
 /// Linear dampers (skyhook at the front, passive at the rear), independent and identical wheel
-/// paths: the simulated RMS seat acceleration, roll and corner loads within 5 % of the exact
-/// values (400 s; the runs' batch standard errors are about 2 %).
+/// paths: the simulated RMS seat acceleration (raw and `W_k`-weighted), roll and corner loads
+/// within 5 % of the exact values (400 s; the runs' batch standard errors are about 2 %).
 #[test]
 fn linear_dampers_agree_with_the_exact_variances() {
     let car = car();
@@ -54,8 +57,12 @@ fn linear_dampers_agree_with_the_exact_variances() {
             TrackCoherence::Identical => assert!(run.roll_accel < 1e-9, "{}", run.roll_accel),
             _ => close(run.roll_accel, exact.roll_accel, "roll"),
         }
-        // the weighted seat is below the raw one (W_k is below 1 away from 4-8 Hz) but of its size
-        assert!(run.seat_weighted < run.seat_accel && run.seat_weighted > 0.5 * run.seat_accel);
+        // the simulated a_w (digital W_k) against the exact weighted seat variance
+        let aw =
+            full_car_weighted_seat_variance(&car, &dampers, &road, coherence, 20.0, Weighting::Wk)
+                .unwrap()
+                .sqrt();
+        assert!((run.seat_weighted / aw - 1.0).abs() < 0.05, "a_w {} vs {aw}", run.seat_weighted);
     }
 }
 

@@ -264,3 +264,50 @@ fn selected_outputs_agree_with_all() {
         .is_err()
     );
 }
+
+/// The weighted seat acceleration: a symmetric car on identical paths is its half car (1e-9,
+/// `W_k` and `W_d`); on independent paths its exact gradients match central differences.
+#[test]
+fn weighted_seat_is_the_half_cars_on_identical_paths_and_gradients_are_exact() {
+    use semiactive_quartercar::comfort::Weighting;
+    use semiactive_quartercar::full_car::{
+        full_car_weighted_seat_gradient, full_car_weighted_seat_variance,
+    };
+    use semiactive_quartercar::half_car::half_car_weighted_seat_variance;
+    let (half, full) = car();
+    let (df, dr) = (Damping::new(800.0, 2500.0).unwrap(), Damping::new(1100.0, 1200.0).unwrap());
+    let road = Road::concrete();
+    for w in [Weighting::Wk, Weighting::Wd] {
+        let f = full_car_weighted_seat_variance(
+            &full,
+            &[df, df, dr, dr],
+            &road,
+            TrackCoherence::Identical,
+            20.0,
+            w,
+        )
+        .unwrap();
+        let h = half_car_weighted_seat_variance(&half, df, dr, &road, 20.0, w).unwrap();
+        assert!(rel(f, h) < 1e-9, "{w:?}: {f} vs {h}");
+    }
+    let coh = TrackCoherence::Independent;
+    let (v, g) =
+        full_car_weighted_seat_gradient(&full, &dampers(&C), &road, coh, 20.0, Weighting::Wk)
+            .unwrap();
+    let plain =
+        full_car_weighted_seat_variance(&full, &dampers(&C), &road, coh, 20.0, Weighting::Wk)
+            .unwrap();
+    assert!(rel(v, plain) < 1e-12);
+    for j in 0..8 {
+        let h = 1e-4 * C[j];
+        let (mut up, mut down) = (C, C);
+        up[j] += h;
+        down[j] -= h;
+        let at = |c: &[f64; 8]| {
+            full_car_weighted_seat_variance(&full, &dampers(c), &road, coh, 20.0, Weighting::Wk)
+                .unwrap()
+        };
+        let fd = (at(&up) - at(&down)) / (2.0 * h);
+        assert!((g[j] - fd).abs() < 1e-6 * (v / C[j]).max(fd.abs()), "c{j}: {} vs {fd}", g[j]);
+    }
+}

@@ -6,6 +6,7 @@
 mod band;
 mod mechanics;
 mod model;
+mod weighted;
 
 pub use band::{
     FULL_CAR_BAND_ACCEPT, FULL_CAR_BAND_GRADIENT_ACCEPT, full_car_band_selected,
@@ -16,3 +17,4 @@ pub use model::{
     Corner, FULL_CAR_OUTPUTS, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence,
     full_car_variance_gradients, full_car_variances, system,
 };
+pub use weighted::{full_car_weighted_seat_gradient, full_car_weighted_seat_variance};

@@ -5,11 +5,13 @@
 //! `T`, and `X = Q Y Q^T`. `O(n^3)` per solve against the `O(n^6)` of the Kronecker form; `C` need
 //! not be symmetric (the delayed cross term's is not).
 
-use nalgebra::{DMatrix, Matrix4, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
 
 /// A Lyapunov solver for one stable matrix `A`.
 #[derive(Debug, Clone)]
 pub(crate) struct LyapunovSolver {
+    /// The balancing `D` (powers of 2): the Schur form is of `D^-1 A D`.
+    d: Vec<f64>,
     q: DMatrix<f64>,
     t: DMatrix<f64>,
     /// `(start, size)` of the diagonal blocks of `t`.
@@ -17,11 +19,17 @@ pub(crate) struct LyapunovSolver {
 }
 
 impl LyapunovSolver {
-    /// The Schur form of `a` (`None` if it does not converge or is not finite).
+    /// The Schur form of `a`, balanced first (`None` if it does not converge or is not
+    /// finite). Balancing (Parlett and Reinsch's diagonal similarity by powers of 2, exact in
+    /// floating point) brings the rows and columns to comparable norms, which the QR iteration
+    /// needs when the system's scales differ widely (a car's wheel modes beside a weighting's
+    /// 100 Hz corner); with `A = D B D^-1`, `A X + X A^T + C = 0` is
+    /// `B Y + Y B^T + D^-1 C D^-1 = 0` and `X = D Y D`.
     pub(crate) fn new(a: &DMatrix<f64>) -> Option<Self> {
         let n = a.nrows();
-        let schur = nalgebra::Schur::try_new(a.clone(), f64::EPSILON, 100 * n.max(1))?;
-        let (q, t) = schur.unpack();
+        let (a, d) = balance(a);
+        let a = &a;
+        let (q, t) = block_schur(a)?;
         if !(q.iter().chain(t.iter()).all(|x| x.is_finite())) {
             return None;
         }
@@ -32,7 +40,7 @@ impl LyapunovSolver {
             blocks.push((k, if two { 2 } else { 1 }));
             k += if two { 2 } else { 1 };
         }
-        Some(Self { q, t, blocks })
+        Some(Self { d, q, t, blocks })
     }
 
     /// `true` if every eigenvalue of `A` has a negative real part (read off the diagonal blocks
@@ -53,7 +61,9 @@ impl LyapunovSolver {
     /// `-A` share an eigenvalue).
     pub(crate) fn solve(&self, c: &DMatrix<f64>) -> Option<DMatrix<f64>> {
         let n = self.t.nrows();
-        let g = -(self.q.transpose() * c * &self.q);
+        let d = &self.d;
+        let cb = DMatrix::from_fn(n, n, |i, j| c[(i, j)] / (d[i] * d[j]));
+        let g = -(self.q.transpose() * cb * &self.q);
         // column-major slices: `t[r + c n]` is `T_rc`; plain loops, no temporaries per block
         let t = self.t.as_slice();
         let mut y = DMatrix::<f64>::zeros(n, n);
@@ -85,7 +95,8 @@ impl LyapunovSolver {
                 }
             }
         }
-        let x = &self.q * y * self.q.transpose();
+        let xb = &self.q * y * self.q.transpose();
+        let x = DMatrix::from_fn(n, n, |i, j| xb[(i, j)] * d[i] * d[j]);
         x.iter().all(|v| v.is_finite()).then_some(x)
     }
 
@@ -137,6 +148,84 @@ impl LyapunovSolver {
         };
         Some([sol[0], sol[1], sol[2], sol[3]])
     }
+}
+
+/// The real Schur form `(Q, T)` of `m`, block by block: where `m` is block upper triangular,
+/// `[[M11, M12], [0, M22]]` (a weighting driven by a car, a car driven by its road filters),
+/// the forms of the diagonal blocks give `Q = diag(Q1, Q2)` and
+/// `T = [[T1, Q1^T M12 Q2], [0, T2]]`, itself quasi-upper-triangular; otherwise the QR
+/// iteration, its deflation test at machine precision first, then a few eps with more sweeps,
+/// then on `H M H` with a fixed Householder reflection `H` (the same eigenvalues; the
+/// double-shift iteration can stall on a matrix's exact symmetries; `M = (H Q) T (H Q)^T`).
+fn block_schur(m: &DMatrix<f64>) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+    let n = m.nrows();
+    let split = (1..n).find(|&k| m.view((k, 0), (n - k, k)).iter().all(|x| *x == 0.0));
+    if let Some(k) = split {
+        let (q1, t1) = block_schur(&m.view((0, 0), (k, k)).into_owned())?;
+        let (q2, t2) = block_schur(&m.view((k, k), (n - k, n - k)).into_owned())?;
+        let mut q = DMatrix::<f64>::zeros(n, n);
+        let mut t = DMatrix::<f64>::zeros(n, n);
+        q.view_mut((0, 0), (k, k)).copy_from(&q1);
+        q.view_mut((k, k), (n - k, n - k)).copy_from(&q2);
+        t.view_mut((0, 0), (k, k)).copy_from(&t1);
+        t.view_mut((k, k), (n - k, n - k)).copy_from(&t2);
+        let t12 = q1.transpose() * m.view((0, k), (k, n - k)) * &q2;
+        t.view_mut((0, k), (k, n - k)).copy_from(&t12);
+        return Some((q, t));
+    }
+    let tries = |m: &DMatrix<f64>| {
+        nalgebra::Schur::try_new(m.clone(), f64::EPSILON, 100 * n.max(1))
+            .or_else(|| nalgebra::Schur::try_new(m.clone(), 8.0 * f64::EPSILON, 1000 * n.max(1)))
+            .map(|s| s.unpack())
+    };
+    tries(m).or_else(|| {
+        let v = DVector::from_fn(n, |i, _| 1.0 + (i as f64 * 0.618_033_988_749_895).fract());
+        let v = &v / v.norm();
+        let h = DMatrix::<f64>::identity(n, n) - &v * v.transpose() * 2.0;
+        tries(&(&h * m * &h)).map(|(q, t)| (&h * q, t))
+    })
+}
+
+/// `(D^-1 A D, D)` with `D` diagonal of powers of 2 that make each row's and column's
+/// off-diagonal norms comparable (Parlett and Reinsch 1969, as LAPACK's `dgebal` without the
+/// permutations).
+fn balance(a: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
+    let n = a.nrows();
+    let mut b = a.clone();
+    let mut d = vec![1.0; n];
+    for _ in 0..100 {
+        let mut done = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&j| j != i).map(|j| b[(j, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&j| j != i).map(|j| b[(i, j)].abs()).sum();
+            if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
+                continue;
+            }
+            let (mut cc, mut rr, mut f) = (c, r, 1.0);
+            while cc < rr / 2.0 {
+                cc *= 2.0;
+                rr /= 2.0;
+                f *= 2.0;
+            }
+            while cc >= rr * 2.0 {
+                cc /= 2.0;
+                rr *= 2.0;
+                f /= 2.0;
+            }
+            if cc + rr < 0.95 * (c + r) {
+                done = false;
+                d[i] *= f;
+                for j in 0..n {
+                    b[(j, i)] *= f;
+                    b[(i, j)] /= f;
+                }
+            }
+        }
+        if done {
+            break;
+        }
+    }
+    (b, d)
 }
 
 #[cfg(test)]

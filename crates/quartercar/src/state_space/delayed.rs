@@ -83,17 +83,14 @@ impl DelayedCovariance {
         &self.p
     }
 
-    /// The variance `c^T P c` of the output with row `c`; a value below zero by no more than the
-    /// round-off of the sum, `1e-12 |c|^T |P| |c|` (an output the noises do not reach, e.g. the
-    /// roll of a symmetric car on identical paths), is 0.
+    /// The variance `c^T P c` of the output with row `c`; a value within the round-off of the
+    /// sum, `|c^T P c| <= 1e-12 |c|^T |P| |c|` (an output the noises do not reach, e.g. the roll
+    /// of a symmetric car on identical paths), is 0.
     pub(crate) fn variance(&self, c: &DVector<f64>) -> f64 {
         let v = (c.transpose() * &self.p * c)[(0, 0)];
-        if v >= 0.0 {
-            return v;
-        }
         let a = c.abs();
         let scale = (a.transpose() * self.p.abs() * &a)[(0, 0)];
-        if -v <= 1e-12 * scale { 0.0 } else { v }
+        if v.abs() <= 1e-12 * scale { 0.0 } else { v }
     }
 
     /// `dP` in the direction `a_j` of `A` (the derivative of `A` in one parameter).

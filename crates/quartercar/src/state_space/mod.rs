@@ -26,6 +26,7 @@ mod exp_frechet;
 mod export;
 mod lyapunov;
 mod plant;
+mod weighted;
 
 pub(crate) use bartels_stewart::LyapunovSolver;
 pub(crate) use delayed::{DelayedCovariance, NoiseSource};
@@ -36,3 +37,4 @@ pub use plant::{
     CarPlant, Matrix4, Matrix5, OutputRow, RowVector4, RowVector5, Vector4, Vector5,
     with_road_filter,
 };
+pub(crate) use weighted::weighted_augmented;
