@@ -176,7 +176,7 @@ fn output_names() -> Vec<String> {
     out
 }
 
-fn coherence_of(tracks: &str) -> PyResult<TrackCoherence> {
+pub(crate) fn coherence_of(tracks: &str) -> PyResult<TrackCoherence> {
     match tracks {
         "identical" => Ok(TrackCoherence::Identical),
         "independent" => Ok(TrackCoherence::Independent),

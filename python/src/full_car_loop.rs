@@ -10,13 +10,25 @@ use semiactive_design::full_car_loop::{
     full_car_closed_loop, full_car_configs,
 };
 use semiactive_design::{BandPolicy, DampingSettings, NamedRoad};
-use semiactive_quartercar::full_car::TrackCoherence;
 use semiactive_quartercar::simulation::SimulationError;
 
 use crate::closed_loop::{PyDamper, sensors_of};
 use crate::errors::{ParameterError, SettingsError, damping_error, design_error, model_error};
 use crate::full_car::PyFullCar;
 use crate::road::PyRoad;
+
+/// The Python exception of a full-car error: `KeyboardInterrupt` (the poll's) for an interrupt.
+fn loop_error(e: FullCarLoopError, poll: &crate::interrupt::SignalPoll) -> PyErr {
+    match e {
+        FullCarLoopError::Design(DesignError::Simulation(SimulationError::Interrupted))
+        | FullCarLoopError::Damping(semiactive_design::DampingError::Interrupted) => {
+            poll.take_error()
+        }
+        FullCarLoopError::Design(e) => design_error(e),
+        FullCarLoopError::Model(e) => model_error(e),
+        FullCarLoopError::Damping(e) => damping_error(e),
+    }
+}
 
 fn run_dict<'py>(py: Python<'py>, r: &FullCarRun) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
@@ -66,15 +78,7 @@ pub fn full_car_closed_loop_run<'py>(
             )));
         }
     };
-    let coherence = match tracks {
-        "identical" => TrackCoherence::Identical,
-        "independent" => TrackCoherence::Independent,
-        other => {
-            return Err(ParameterError::new_err(format!(
-                "tracks must be \"identical\" or \"independent\", got {other:?}"
-            )));
-        }
-    };
+    let coherence = crate::full_car::coherence_of(tracks)?;
     if !(duration.is_finite() && duration <= MAX_FULL_CAR_DURATION_S) {
         return Err(SettingsError::new_err(format!(
             "duration must be finite and at most {MAX_FULL_CAR_DURATION_S} s, got {duration}"
@@ -133,15 +137,7 @@ pub fn full_car_closed_loop_run<'py>(
         };
         Ok::<_, FullCarLoopError>((cells, r))
     });
-    let (cells, r) = match out {
-        Err(FullCarLoopError::Design(DesignError::Simulation(SimulationError::Interrupted))) => {
-            return Err(poll.take_error());
-        }
-        Err(FullCarLoopError::Design(e)) => return Err(design_error(e)),
-        Err(FullCarLoopError::Model(e)) => return Err(model_error(e)),
-        Err(FullCarLoopError::Damping(e)) => return Err(damping_error(e)),
-        Ok(v) => v,
-    };
+    let (cells, r) = out.map_err(|e| loop_error(e, &poll))?;
     py.check_signals()?;
     let d = PyDict::new(py);
     d.set_item("product", run_dict(py, &r.product)?)?;
@@ -180,15 +176,7 @@ pub fn full_car_schedule_run<'py>(
     speed: f64,
     rattle_space: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let coherence = match tracks {
-        "identical" => TrackCoherence::Identical,
-        "independent" => TrackCoherence::Independent,
-        other => {
-            return Err(ParameterError::new_err(format!(
-                "tracks must be \"identical\" or \"independent\", got {other:?}"
-            )));
-        }
-    };
+    let coherence = crate::full_car::coherence_of(tracks)?;
     let (car, damper) = (car.inner, damper.inner);
     let poll = crate::interrupt::SignalPoll::new();
     let base = DampingSettings { speed, ..DampingSettings::default() };
@@ -208,15 +196,7 @@ pub fn full_car_schedule_run<'py>(
             Some(&axles.schedules),
         )?)
     });
-    let s = match out {
-        Err(FullCarLoopError::Damping(semiactive_design::DampingError::Interrupted)) => {
-            return Err(poll.take_error());
-        }
-        Err(FullCarLoopError::Design(e)) => return Err(design_error(e)),
-        Err(FullCarLoopError::Model(e)) => return Err(model_error(e)),
-        Err(FullCarLoopError::Damping(e)) => return Err(damping_error(e)),
-        Ok(s) => s,
-    };
+    let s = out.map_err(|e| loop_error(e, &poll))?;
     py.check_signals()?;
     let d = PyDict::new(py);
     let roads: Vec<&str> = s.roads.iter().map(|r| r.name.as_str()).collect();
