@@ -39,6 +39,7 @@ __all__ = [
     "check_band",
     "comfort_class",
     "frequency_response",
+    "full_car_frequency_response",
     "full_car_variances",
     "full_car_variances_grad",
     "full_car_weighted_seat_variance",
@@ -303,6 +304,11 @@ def full_car_variances_grad(
     tracks: str = "independent",
     band: _Band = None,
 ) -> Dict[str, Tuple[float, List[float]]]: ...
+def full_car_frequency_response(
+    car: FullCar,
+    dampers: Tuple[Tuple[float, float], Tuple[float, float], Tuple[float, float], Tuple[float, float]],
+    freqs_hz: List[float],
+) -> Dict[str, NDArray[np.complex128]]: ...
 def full_car_weighted_seat_variance(
     car: FullCar,
     road: Road,

@@ -234,3 +234,52 @@ pub fn full_car_weighted_seat_variance(
     py.detach(|| full_car_weighted_seat_gradient(&car, &ds, &road, coherence, speed, w))
         .map_err(model_error)
 }
+
+/// The complex response of every output (names as full_car_variances_grad's: "seat_accel",
+/// "dynamic_load_fl", ...) to the road under each wheel (front-left, front-right, rear-left,
+/// rear-right) at each of `freqs_hz` [Hz]: a dict name -> complex array of shape
+/// (len(freqs_hz), 4) (output unit per metre of road), at most 100 000 frequencies. A road on
+/// identical paths adds the left and right columns; the rear wheels' road is the front's
+/// delayed by the wheelbase over the speed (multiply their columns by exp(-j w tau)).
+///
+/// Raises DampingError, FrequencyError (a negative or non-finite frequency), ShapeError (too
+/// many frequencies), SemiactiveError for an unstable car.
+#[pyfunction]
+#[pyo3(signature = (car, dampers, freqs_hz))]
+pub fn full_car_frequency_response<'py>(
+    py: Python<'py>,
+    car: PyRef<'_, PyFullCar>,
+    dampers: [(f64, f64); 4],
+    freqs_hz: Vec<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use numpy::PyArray2;
+    let most = semiactive_quartercar::full_car::MAX_RESPONSE_FREQUENCIES;
+    if freqs_hz.len() > most {
+        return Err(crate::errors::ShapeError::new_err(format!(
+            "freqs_hz: at most {most} frequencies, got {}",
+            freqs_hz.len()
+        )));
+    }
+    let ds = corner_dampers(dampers)?;
+    let car: FullCar = car.inner;
+    let h = py
+        .detach(|| {
+            semiactive_quartercar::full_car::full_car_frequency_response(&car, &ds, &freqs_hz)
+        })
+        .map_err(model_error)?;
+    let d = PyDict::new(py);
+    for (l, name) in output_names().iter().enumerate() {
+        let rows: Vec<Vec<numpy::Complex64>> = h
+            .iter()
+            .map(|r| r[l].iter().map(|z| numpy::Complex64::new(z.re, z.im)).collect())
+            .collect();
+        let arr = if rows.is_empty() {
+            PyArray2::<numpy::Complex64>::zeros(py, [0, 4], false)
+        } else {
+            PyArray2::from_vec2(py, &rows)
+                .map_err(|e| crate::errors::ShapeError::new_err(e.to_string()))?
+        };
+        d.set_item(name, arr)?;
+    }
+    Ok(d)
+}

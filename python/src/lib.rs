@@ -56,7 +56,8 @@ mod _native {
     use crate::frequency_response::frequency_response;
     #[pymodule_export]
     use crate::full_car::{
-        PyFullCar, full_car_variances, full_car_variances_grad, full_car_weighted_seat_variance,
+        PyFullCar, full_car_frequency_response, full_car_variances, full_car_variances_grad,
+        full_car_weighted_seat_variance,
     };
     #[pymodule_export]
     use crate::full_car_loop::{full_car_closed_loop_run, full_car_schedule_run};

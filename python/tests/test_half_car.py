@@ -268,3 +268,27 @@ def test_full_car_weighted_seat() -> None:
     assert len(g) == 8
     with pytest.raises(ValueError):
         sa.full_car_weighted_seat_variance(car, road, 20.0, (f, f, r, r), weighting="Wz")
+
+
+def test_full_car_frequency_response_and_figure() -> None:
+    """Responses per wheel: on identical paths with DI 1 they are the half car's; the figure."""
+    pytest.importorskip("matplotlib")
+    from semiactive.plotting import full_car_response_figure
+
+    half = sa.HalfCar()
+    car = sa.FullCar.from_half_car(half)
+    d = ((800.0, 2000.0), (800.0, 2000.0), (900.0, 1500.0), (900.0, 1500.0))
+    f = [0.5, 1.3, 7.0, 12.0]
+    h = sa.full_car_frequency_response(car, d, f)
+    assert h["seat_accel"].shape == (4, 4)
+    hh = sa.half_car_frequency_response(half, 20.0, d[0], d[2], f)
+    tau = half.to_dict()["a"] + half.to_dict()["b"]
+    for k, fk in enumerate(f):
+        delay = complex(math.cos(-2 * math.pi * fk * tau / 20.0), math.sin(-2 * math.pi * fk * tau / 20.0))
+        full = h["pitch_accel"][k]
+        both = (full[0] + full[1]) + (full[2] + full[3]) * delay
+        assert abs(both - hh["pitch_accel"][k]) <= 1e-9 * abs(hh["pitch_accel"][k])
+    fig = full_car_response_figure(car, 20.0, d)
+    assert len(fig.axes) == 6
+    with pytest.raises(ValueError):
+        sa.full_car_frequency_response(car, d, [-1.0])

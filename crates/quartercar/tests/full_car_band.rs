@@ -311,3 +311,72 @@ fn weighted_seat_is_the_half_cars_on_identical_paths_and_gradients_are_exact() {
         assert!((g[j] - fd).abs() < 1e-6 * (v / C[j]).max(fd.abs()), "c{j}: {} vs {fd}", g[j]);
     }
 }
+
+/// The frequency responses per wheel, combined for independent left and right paths with the
+/// rear delayed and integrated over 4-8 Hz against the road's spectrum (composite
+/// Gauss-Legendre), give the band variances (1e-8): an independent route to the same numbers.
+#[test]
+fn frequency_responses_integrate_to_the_band_variances() {
+    use semiactive_quartercar::full_car::full_car_frequency_response;
+    let (_, full) = car();
+    let (road, speed) = (Road::asphalt(), 20.0);
+    let band = Band::new(4.0, 8.0).unwrap();
+    let want = full_car_band_variances(
+        &full,
+        &dampers(&C),
+        &road,
+        TrackCoherence::Independent,
+        speed,
+        band,
+    )
+    .unwrap()
+    .to_vec();
+    let f = full.fields();
+    let tau = (f.a + f.b) / speed;
+    let alpha = road.a() * speed;
+    // 4000 panels of the 5-point Gauss-Legendre rule over 4-8 Hz
+    let (x5, w5) = (
+        [
+            -0.906_179_845_938_664,
+            -0.538_469_310_105_683,
+            0.0,
+            0.538_469_310_105_683,
+            0.906_179_845_938_664,
+        ],
+        [
+            0.236_926_885_056_189,
+            0.478_628_670_499_366,
+            0.568_888_888_888_889,
+            0.478_628_670_499_366,
+            0.236_926_885_056_189,
+        ],
+    );
+    let panels = 4000;
+    let h = 4.0 / panels as f64;
+    let mut freqs = Vec::with_capacity(5 * panels);
+    let mut weights = Vec::with_capacity(5 * panels);
+    for p in 0..panels {
+        let c = 4.0 + (p as f64 + 0.5) * h;
+        for (x, w) in x5.iter().zip(w5) {
+            freqs.push(c + 0.5 * h * x);
+            weights.push(0.5 * h * w);
+        }
+    }
+    let resp = full_car_frequency_response(&full, &dampers(&C), &freqs).unwrap();
+    let mut got = [0.0; FULL_CAR_OUTPUTS];
+    for ((f_hz, wt), r) in freqs.iter().zip(&weights).zip(&resp) {
+        let w = 2.0 * core::f64::consts::PI * f_hz;
+        let delay = nalgebra::Complex::new(0.0, -w * tau).exp();
+        // one-sided density per Hz: 2 pi x 2 sigma^2 alpha / (pi (alpha^2 + w^2))
+        let density = 4.0 * road.sigma() * road.sigma() * alpha / (alpha * alpha + w * w);
+        for (l, g) in got.iter_mut().enumerate() {
+            let left = r[l][0] + r[l][2] * delay;
+            let right = r[l][1] + r[l][3] * delay;
+            *g += wt * density * (left.norm_sqr() + right.norm_sqr());
+        }
+    }
+    for (l, (g, e)) in got.iter().zip(&want).enumerate() {
+        assert!(rel(*g, *e) < 1e-8, "output {l}: {g} vs {e}");
+    }
+    assert!(full_car_frequency_response(&full, &dampers(&C), &[-1.0]).is_err());
+}

@@ -12,13 +12,15 @@ matplotlib raises ImportError with the install hint. Each function returns a
 - :func:`pareto_front_figure`, :func:`pareto_mask`: a trade-off between two objectives.
 - :func:`simulation_traces_figure`: time histories stacked on a shared time axis.
 - :func:`loss_chain_figure`: the loss chain's comfort gains, per run and drive.
-- :func:`half_car_response_figure`: the half car's responses at the seat and at each axle.
+- :func:`half_car_response_figure`: the half car's responses at the seat and at each axle;
+- :func:`full_car_response_figure`: the full car's at the seat and at each corner, bounce and roll.
 """
 
 from semiactive.plotting.frequency_response import (
     frequency_response_figure,
     schedule_response_figure,
 )
+from semiactive.plotting.full_car import full_car_response_figure
 from semiactive.plotting.half_car import half_car_response_figure
 from semiactive.plotting.loss_chain import loss_chain_figure
 from semiactive.plotting.pareto import pareto_front_figure, pareto_mask
@@ -27,6 +29,7 @@ from semiactive.plotting.simulation import simulation_traces_figure
 
 __all__ = [
     "frequency_response_figure",
+    "full_car_response_figure",
     "half_car_response_figure",
     "loss_chain_figure",
     "pareto_front_figure",

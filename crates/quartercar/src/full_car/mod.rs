@@ -4,6 +4,7 @@
 //! §15).
 
 mod band;
+mod frequency;
 mod mechanics;
 mod model;
 mod weighted;
@@ -12,6 +13,7 @@ pub use band::{
     FULL_CAR_BAND_ACCEPT, FULL_CAR_BAND_GRADIENT_ACCEPT, full_car_band_selected,
     full_car_band_variance_gradients, full_car_band_variances,
 };
+pub use frequency::{FullCarResponse, MAX_RESPONSE_FREQUENCIES, full_car_frequency_response};
 pub use mechanics::{FULL_CAR_STATES, FullCarMechanics, FullCarState};
 pub use model::{
     Corner, FULL_CAR_OUTPUTS, FullCar, FullCarFields, FullCarVariances, System, TrackCoherence,
