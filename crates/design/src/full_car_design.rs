@@ -26,10 +26,11 @@ use semiactive_optimizer::sqp::{
     Bounds, ConstraintJacobian, Constraints, Evaluation, EvaluationRequest, Gradient,
     MinimizeError, NonlinearProgram, Objective, ProblemSize, SolveError, SqpStatus, minimize,
 };
+use semiactive_quartercar::comfort::Weighting;
 use semiactive_quartercar::full_car::{
     FULL_CAR_OUTPUTS, FullCar, FullCarVariances, TrackCoherence, full_car_band_selected,
     full_car_band_variance_gradients, full_car_band_variances, full_car_variance_gradients,
-    full_car_variances,
+    full_car_variances, full_car_weighted_seat_gradient, full_car_weighted_seat_variance,
 };
 use semiactive_quartercar::{Damping, ModelError, Output, QuarterCar, Road};
 
@@ -79,6 +80,9 @@ struct Problem<'a> {
     settings: &'a DampingSettings,
     corner_cars: [QuarterCar; 2],
     constraints: Vec<(usize, DampingConstraint)>,
+    /// Minimise the seat's weighted acceleration `a_w^2` (full band) instead of the policy's
+    /// band objective.
+    weighting: Option<Weighting>,
 }
 
 /// The mean over the corners, or the seat, of one output's values.
@@ -129,6 +133,24 @@ impl Problem<'_> {
         ModelError,
     > {
         let (s, car, road, coh) = (self.settings.speed, self.car, self.road, self.coherence);
+        if let Some(w) = self.weighting {
+            // the seat's slot carries a_w^2: the objective reads it, no constraint does
+            let with_seat = |v: &FullCarVariances, seat: f64| {
+                let mut x = v.to_vec();
+                x[3] = seat;
+                FullCarVariances::from_values(&core::array::from_fn(|k| x[k]))
+            };
+            return if derivatives {
+                let (vc, gc) = full_car_variance_gradients(car, d, road, coh, s)?;
+                let (aw, gaw) = full_car_weighted_seat_gradient(car, d, road, coh, s, w)?;
+                let gb = core::array::from_fn(|j| with_seat(&gc[j], gaw[j]));
+                Ok((with_seat(&vc, aw), vc, Some((gb, gc))))
+            } else {
+                let vc = full_car_variances(car, d, road, coh, s)?;
+                let aw = full_car_weighted_seat_variance(car, d, road, coh, s, w)?;
+                Ok((with_seat(&vc, aw), vc, None))
+            };
+        }
         let band = self.policy.band;
         let full_scope = self.settings.constraint_rms == RmsScope::FullBand;
         if full_scope && !band.is_full() {
@@ -413,8 +435,46 @@ pub fn optimize_full_car_band(
     settings: &DampingSettings,
     starts: &[[f64; 4]],
 ) -> Result<FullCarBandDesign, DampingError> {
-    settings.validate()?;
     objective_of(policy.objective, &FullCarVariances::from_values(&[0.0; FULL_CAR_OUTPUTS]))?;
+    design(car, rattle_space, road, coherence, policy, settings, starts, None)
+}
+
+/// The axles' coefficients minimising the seat's ISO 2631-1 weighted acceleration `a_w^2`
+/// (`weighting`, over the full band: the standard's overall value, §15.6) on `road`, under the
+/// paper's (23)-(26) at every corner over the full band; starts as [`optimize_full_car_band`].
+///
+/// # Errors
+/// As [`optimize_full_car_band`].
+#[allow(clippy::too_many_arguments)]
+pub fn optimize_full_car_comfort(
+    car: &FullCar,
+    rattle_space: f64,
+    road: &Road,
+    coherence: TrackCoherence,
+    weighting: Weighting,
+    settings: &DampingSettings,
+    starts: &[[f64; 4]],
+) -> Result<FullCarBandDesign, DampingError> {
+    let policy = BandPolicy {
+        band: semiactive_quartercar::Band::FULL,
+        objective: Output::SprungAccel,
+        constraints: crate::ConstraintSet::ALL,
+    };
+    design(car, rattle_space, road, coherence, &policy, settings, starts, Some(weighting))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn design(
+    car: &FullCar,
+    rattle_space: f64,
+    road: &Road,
+    coherence: TrackCoherence,
+    policy: &BandPolicy,
+    settings: &DampingSettings,
+    starts: &[[f64; 4]],
+    weighting: Option<Weighting>,
+) -> Result<FullCarBandDesign, DampingError> {
+    settings.validate()?;
     let corner_cars = crate::full_car_loop::axle_quarter_cars(car, rattle_space)?;
     let active = |c: DampingConstraint| match c {
         DampingConstraint::ForceMax => settings.fd_max.is_finite(),
@@ -425,7 +485,8 @@ pub fn optimize_full_car_band(
         .iter()
         .flat_map(|&i| policy.constraints.iter().filter(|&c| active(c)).map(move |c| (i, c)))
         .collect();
-    let problem = Problem { car, road, coherence, policy, settings, corner_cars, constraints };
+    let problem =
+        Problem { car, road, coherence, policy, settings, corner_cars, constraints, weighting };
     let c = settings.c_max;
     // the caller's starts, then the box's: a soft-skyhook point always, a hard-damping one
     // when there is no warm start
