@@ -6,7 +6,8 @@
 //! 8 states of [`HalfCarPlant`], the road columns as inputs). The band variance
 //! `(1 / pi) int_{w1}^{w2} |H(jw)|^2 S(w) dw` with the first-order road spectrum
 //! `S(w) = 2 alpha sigma^2 / (w^2 + alpha^2)` has no closed form (the delay makes the integrand
-//! non-rational): adaptive Gauss-Kronrod quadrature, split at the car's resonances, with its
+//! non-rational): adaptive Gauss-Kronrod quadrature of all eleven outputs on shared nodes (one
+//! LU per node; each output steers to its own tolerance), split at the car's resonances, with its
 //! error estimate checked; an open band `[w1, inf)` is the exact full-band value minus
 //! `[0, w1)` (`docs/model.md` §14.4).
 
@@ -20,7 +21,7 @@ use crate::band::Band;
 use crate::damping::Damping;
 use crate::error::ModelError;
 use crate::error::positive;
-use crate::integral::{Quadrature, gauss_kronrod_adaptive, inaccurate, resonance_breaks};
+use crate::integral::{ManyQuadrature, gauss_kronrod_adaptive_many, inaccurate, resonance_breaks};
 use crate::road::Road;
 
 /// Relative error bound (truncation estimate plus the integrand's rounding bound, over the
@@ -140,21 +141,40 @@ pub fn half_car_band_variances(
     poles.push(Complex::new(-alpha, 0.0));
     let breaks = resonance_breaks(&poles);
     let (lo, hi) = if open { (0.0, w1) } else { (w1, w2) };
+    // all eleven outputs on shared nodes (one LU per node), each steering to its own tolerance
+    let offsets: Vec<f64> = full.map_or_else(Vec::new, |f| {
+        HalfCarOutput::ALL.iter().map(|o| core::f64::consts::PI * f.get(*o)).collect()
+    });
+    let q = if hi > lo {
+        gauss_kronrod_adaptive_many(
+            |w, out, round| {
+                let s = 2.0 * alpha * s2 / (w * w + alpha * alpha);
+                match responses(&plant, &am, &bm, w) {
+                    Some(h) => {
+                        for l in 0..11 {
+                            out[l] = h[l].norm_sqr() * s;
+                            round[l] = INTEGRAND_ROUNDING * out[l].abs();
+                        }
+                    }
+                    None => out.iter_mut().for_each(|x| *x = f64::NAN),
+                }
+            },
+            11,
+            11,
+            (lo, hi),
+            &breaks,
+            1e-12,
+            &offsets,
+        )
+    } else {
+        let zero = vec![0.0; 11];
+        ManyQuadrature { value: zero.clone(), truncation: zero.clone(), rounding: zero }
+    };
     let mut values = [0.0; 11];
     for (l, o) in HalfCarOutput::ALL.iter().enumerate() {
-        let integrand = |w: f64| {
-            let s = 2.0 * alpha * s2 / (w * w + alpha * alpha);
-            let v = responses(&plant, &am, &bm, w).map_or(f64::NAN, |h| h[l].norm_sqr() * s);
-            (v, INTEGRAND_ROUNDING * v.abs())
-        };
-        let q = if hi > lo {
-            gauss_kronrod_adaptive::<f64>(integrand, lo, hi, &breaks, 1e-12)
-        } else {
-            Quadrature { value: 0.0, truncation: 0.0, rounding: 0.0 }
-        };
-        let part = q.value / core::f64::consts::PI;
+        let part = q.value[l] / core::f64::consts::PI;
         let value = full.map_or(part, |f| f.get(*o) - part);
-        let bound = (q.truncation + q.rounding) / core::f64::consts::PI;
+        let bound = (q.truncation[l] + q.rounding[l]) / core::f64::consts::PI;
         if !(value.is_finite() && value >= 0.0 && bound <= HALF_CAR_BAND_ACCEPT * value.abs()) {
             // a band variance of zero (an empty band) is exact
             if !(value == 0.0 && bound == 0.0) {

@@ -194,7 +194,8 @@ fn kronrod21_many(
 /// estimate is largest against its component's tolerance is bisected until every steering
 /// component meets its tolerance or [`MAX_INTERVALS`] is reached. Only the first `steer`
 /// components steer (the rest are integrated on their nodes); component `i`'s tolerance is
-/// `rel_tol |offsets_i - integral_i|` (`offsets` empty: 0), never below its rounding: with the
+/// `rel_tol |offsets_i - integral_i|` (`offsets` empty: 0), never below a tenth of its rounding
+/// (the truncation need not go further below the rounding than that): with the
 /// exact integral over a larger range as the offset, the tolerance is relative to the
 /// remainder `offset - integral` that the caller wants.
 pub(crate) fn gauss_kronrod_adaptive_many(
@@ -228,7 +229,7 @@ pub(crate) fn gauss_kronrod_adaptive_many(
             .map(|i| {
                 let v = (offset(i) - parts.iter().map(|p| p.2[i]).sum::<f64>()).abs();
                 let r: f64 = parts.iter().map(|p| p.4[i]).sum();
-                (rel_tol * v).max(r)
+                (rel_tol * v).max(0.1 * r)
             })
             .collect();
         let ratio = |p: &Part| {
