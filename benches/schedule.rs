@@ -19,7 +19,6 @@ use semiactive::design::{
     BandOptimizer, BandPolicy, DampingModel, DampingSchedule, DampingSettings, NamedRoad,
 };
 use semiactive::quartercar::full_car::{FullCar, TrackCoherence};
-use semiactive::quartercar::half_car::HalfCar;
 use semiactive::quartercar::{Band, Output, QuarterCar, Road};
 
 fn benches(c: &mut Criterion) {
@@ -82,7 +81,7 @@ fn benches(c: &mut Criterion) {
     // issue 13: the full car's schedule (each axle's corner as a quarter car, the product's
     // configuration for each: schedule, Kalman tables, RMS tables) and a 10 s closed-loop run of
     // the product at four corners
-    let full = FullCar::from_half_car(&HalfCar::paper_axles(), 450.0, 1.5, 1.48, 0.35).unwrap();
+    let full = FullCar::paper_corners();
     let damper = Damper::mr_default();
     g.sample_size(10);
     g.bench_function("full car: per-axle schedules and controller configurations", |b| {

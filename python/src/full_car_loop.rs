@@ -6,16 +6,19 @@ use pyo3::types::PyDict;
 use semiactive_design::controller_design::DesignError;
 use semiactive_design::full_car_design::optimize_full_car_schedule;
 use semiactive_design::full_car_loop::{
-    FullCarLoopError, FullCarLoopOptions, FullCarRun, MAX_FULL_CAR_DURATION_S, axle_schedules,
+    FullCarLoopError, FullCarLoopOptions, FullCarRun, axle_configs, axle_tables,
     full_car_closed_loop, full_car_configs,
 };
 use semiactive_design::{BandPolicy, DampingSettings, NamedRoad};
 use semiactive_quartercar::simulation::SimulationError;
 
 use crate::closed_loop::{PyDamper, sensors_of};
-use crate::errors::{ParameterError, SettingsError, damping_error, design_error, model_error};
+use crate::errors::{ParameterError, damping_error, design_error, model_error};
 use crate::full_car::PyFullCar;
 use crate::road::PyRoad;
+
+/// An axle's `(c1, c2)` per road and band.
+type Cells = Vec<Vec<(f64, f64)>>;
 
 /// The Python exception of a full-car error: `KeyboardInterrupt` (the poll's) for an interrupt.
 fn loop_error(e: FullCarLoopError, poll: &crate::interrupt::SignalPoll) -> PyErr {
@@ -79,18 +82,17 @@ pub fn full_car_closed_loop_run<'py>(
         }
     };
     let coherence = crate::full_car::coherence_of(tracks)?;
-    if !(duration.is_finite() && duration <= MAX_FULL_CAR_DURATION_S) {
-        return Err(SettingsError::new_err(format!(
-            "duration must be finite and at most {MAX_FULL_CAR_DURATION_S} s, got {duration}"
-        )));
-    }
     let sensors = sensors_of(rel_displacement_noise_m, body_accelerometer)?;
     let options = FullCarLoopOptions { duration, seed, ..FullCarLoopOptions::default() };
     let (car, road, damper) = (car.inner, road.inner, damper.inner);
     let poll = crate::interrupt::SignalPoll::new();
     let out = py.detach(|| {
-        let axles = axle_schedules(&car, rattle_space, &DampingSettings::default(), &damper)?;
-        let full = if on_full_car {
+        // the options first: a bad one fails before the design
+        options.validate()?;
+        let (cars, schedules) =
+            axle_tables(&car, rattle_space, &DampingSettings::default(), &damper)?;
+        // each axle's cells, (c1, c2) per road and band: the axle cars' or the full car's
+        let (configs, cells): (_, [Cells; 2]) = if on_full_car {
             let settings = DampingSettings::default().for_damper(damper.dissipative_range());
             let fs = optimize_full_car_schedule(
                 &car,
@@ -99,42 +101,39 @@ pub fn full_car_closed_loop_run<'py>(
                 &BandPolicy::PAPER,
                 coherence,
                 &settings,
-                Some(&axles.schedules),
+                Some(&schedules),
             )?;
-            Some((full_car_configs(&axles, &fs, &damper)?, fs))
-        } else {
-            None
-        };
-        let configs = full.as_ref().map_or(&axles.configs, |f| &f.0);
-        let r = full_car_closed_loop(
-            &car,
-            &road,
-            speed,
-            coherence,
-            configs,
-            &damper,
-            &sensors,
-            (200.0, 6000.0),
-            &options,
-            &|| poll.poll(),
-        )?;
-        let cells: [Vec<Vec<(f64, f64)>>; 2] = match &full {
-            Some((_, fs)) => [0, 1].map(|axle| {
+            let cells = [0, 1].map(|axle| {
                 fs.cells
                     .iter()
                     .map(|row| {
                         row.iter().map(|c| if axle == 0 { c.front } else { c.rear }).collect()
                     })
                     .collect()
-            }),
-            None => [0, 1].map(|axle| {
-                axles.schedules[axle]
+            });
+            (full_car_configs(&cars, &schedules, &fs, &damper)?, cells)
+        } else {
+            let cells = [0, 1].map(|axle| {
+                schedules[axle]
                     .cells
                     .iter()
                     .map(|row| row.iter().map(|c| (c.c1, c.c2)).collect())
                     .collect()
-            }),
+            });
+            (axle_configs(&cars, &schedules, &damper)?, cells)
         };
+        let r = full_car_closed_loop(
+            &car,
+            &road,
+            speed,
+            coherence,
+            &configs,
+            &damper,
+            &sensors,
+            (200.0, 6000.0),
+            &options,
+            &|| poll.poll(),
+        )?;
         Ok::<_, FullCarLoopError>((cells, r))
     });
     let (cells, r) = out.map_err(|e| loop_error(e, &poll))?;
@@ -185,7 +184,7 @@ pub fn full_car_schedule_run<'py>(
         ..base.clone().for_damper(damper.dissipative_range())
     };
     let out = py.detach(|| -> Result<_, FullCarLoopError> {
-        let axles = axle_schedules(&car, rattle_space, &base, &damper)?;
+        let (_, schedules) = axle_tables(&car, rattle_space, &base, &damper)?;
         Ok(optimize_full_car_schedule(
             &car,
             rattle_space,
@@ -193,7 +192,7 @@ pub fn full_car_schedule_run<'py>(
             &BandPolicy::PAPER,
             coherence,
             &settings,
-            Some(&axles.schedules),
+            Some(&schedules),
         )?)
     });
     let s = out.map_err(|e| loop_error(e, &poll))?;

@@ -24,14 +24,13 @@ fn loads(r: &FullCarRun) -> String {
 fn main() {
     let secs: f64 = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(200.0);
     let half = HalfCar::paper_axles();
-    let car = FullCar::from_half_car(&half, 450.0, 1.5, 1.48, 0.35).expect("full car");
+    let car = FullCar::paper_corners();
     let damper = Damper::mr_default();
     let sensors = Sensors::default();
     let rattle = QuarterCar::PAPER_RATTLE_SPACE;
     let axles = axle_schedules(&car, rattle, &DampingSettings::default(), &damper).expect("axles");
     let options = FullCarLoopOptions { duration: secs, ..FullCarLoopOptions::default() };
     let settings = DampingSettings::default().for_damper(damper.dissipative_range());
-    let t0 = std::time::Instant::now();
     let full_schedule = optimize_full_car_schedule(
         &car,
         rattle,
@@ -42,8 +41,8 @@ fn main() {
         Some(&axles.schedules),
     )
     .expect("full-car schedule");
-    let design_s = t0.elapsed().as_secs_f64();
-    let full_configs = full_car_configs(&axles, &full_schedule, &damper).expect("configs");
+    let full_configs =
+        full_car_configs(&axles.cars, &axles.schedules, &full_schedule, &damper).expect("configs");
     let f = car.fields();
     println!("# The full car's closed loop: the product at four corners\n");
     println!(
@@ -54,7 +53,7 @@ fn main() {
         options.sample_rate_hz
     );
     println!(
-        "Car: `FullCar::from_half_car(&HalfCar::paper_axles(), 450, 1.5, 1.48, 0.35)`: the \
+        "Car: `FullCar::paper_corners()` (`HalfCar::paper_axles()` on each side): the \
          paper's Table 1 corner at each of the four corners (sprung mass {:.0} kg, wheelbase \
          {:.2} m, dynamic index {:.1}, roll inertia {:.0} kg m^2, tracks 1.5 / 1.48 m), the seat \
          {:.2} m ahead of and {:.2} m left of the centre of mass (a stand-in, not a published \
@@ -98,7 +97,7 @@ fn main() {
          `optimize_full_car_schedule`: the same problem on the full car's own band variances \
          (pitch and roll coupling, the delayed rear paths, independent left and right paths), the \
          constraints (23)-(26) at every corner, warm-started from the axle schedules above \
-         ({design_s:.2} s for the 12 cells). Objective: the seat's acceleration (the mean \
+         (its time: `cargo bench --bench schedule -- \"full car: schedule\"`, docs/benchmarks.md). Objective: the seat's acceleration (the mean \
          corner dynamic load at 8-12 Hz).\n"
     );
     println!("| road | 0-4 Hz | 4-8 Hz | 8-12 Hz | 12+ Hz |");

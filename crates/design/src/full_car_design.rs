@@ -80,18 +80,21 @@ struct Problem<'a> {
     settings: &'a DampingSettings,
     corner_cars: [QuarterCar; 2],
     constraints: Vec<(usize, DampingConstraint)>,
+    /// The objective's outputs ([`objective_outputs`]).
+    objective: Vec<usize>,
     /// Minimise the seat's weighted acceleration `a_w^2` (full band) instead of the policy's
     /// band objective.
     weighting: Option<Weighting>,
 }
 
-/// The mean over the corners, or the seat, of one output's values.
-fn objective_of(o: Output, v: &FullCarVariances) -> Result<f64, DampingError> {
-    let mean = |x: &[f64; 4]| x.iter().sum::<f64>() / 4.0;
+/// The outputs (in `FullCarVariances::to_vec` order) an objective averages: the seat for
+/// `sprung_accel`, the corners' loads for `dynamic_load` and `tyre_deflection` (one is the
+/// other times the static deflection), their travels for `rattle_space`.
+fn objective_outputs(o: Output) -> Result<Vec<usize>, DampingError> {
     match o {
-        Output::SprungAccel => Ok(v.seat_accel),
-        Output::DynamicLoad | Output::TyreDeflection => Ok(mean(&v.dynamic_load)),
-        Output::RattleSpace => Ok(mean(&v.rattle)),
+        Output::SprungAccel => Ok(vec![3]),
+        Output::RattleSpace => Ok((4..8).collect()),
+        Output::DynamicLoad | Output::TyreDeflection => Ok((8..12).collect()),
         _ => Err(DampingError::InvalidSetting {
             field: "objective",
             value: f64::NAN,
@@ -101,13 +104,10 @@ fn objective_of(o: Output, v: &FullCarVariances) -> Result<f64, DampingError> {
     }
 }
 
-/// The outputs (in `FullCarVariances::to_vec` order) an objective reads.
-fn objective_outputs(o: Output) -> Vec<usize> {
-    match o {
-        Output::SprungAccel => vec![3],
-        Output::RattleSpace => (4..8).collect(),
-        _ => (8..12).collect(),
-    }
+/// The objective: the mean of its outputs' values in `v`.
+fn objective_of(outputs: &[usize], v: &FullCarVariances) -> f64 {
+    let x = v.to_vec();
+    outputs.iter().map(|&o| x[o]).sum::<f64>() / outputs.len().max(1) as f64
 }
 
 impl Problem<'_> {
@@ -156,9 +156,9 @@ impl Problem<'_> {
         if full_scope && !band.is_full() {
             // the objective's outputs alone over the band (the quadrature steers by them), the
             // constraints' exactly over the full band
-            let outputs = objective_outputs(self.policy.objective);
+            let outputs = &self.objective;
             let (sv, sg) =
-                full_car_band_selected(car, d, road, coh, s, band, &outputs, derivatives)?;
+                full_car_band_selected(car, d, road, coh, s, band, outputs, derivatives)?;
             let mut values = [f64::NAN; FULL_CAR_OUTPUTS];
             let mut grads = [[f64::NAN; FULL_CAR_OUTPUTS]; 8];
             for (k, &o) in outputs.iter().enumerate() {
@@ -322,9 +322,7 @@ impl NonlinearProgram for Problem<'_> {
             }
             Err(e) => return Err(e),
         };
-        // the objective was checked when the problem was built
-        let objective =
-            |v: &FullCarVariances| objective_of(self.policy.objective, v).unwrap_or(f64::NAN);
+        let objective = |v: &FullCarVariances| objective_of(&self.objective, v);
         let axle_g = g.as_ref().map(|(gb, gc)| {
             let per = |g: &[FullCarVariances; 8]| -> [[FullCarVariances; 2]; 2] {
                 [0, 1].map(|axle| [0, 1].map(|w| axle_derivative(g, axle, w)))
@@ -435,7 +433,6 @@ pub fn optimize_full_car_band(
     settings: &DampingSettings,
     starts: &[[f64; 4]],
 ) -> Result<FullCarBandDesign, DampingError> {
-    objective_of(policy.objective, &FullCarVariances::from_values(&[0.0; FULL_CAR_OUTPUTS]))?;
     design(car, rattle_space, road, coherence, policy, settings, starts, None)
 }
 
@@ -485,8 +482,18 @@ fn design(
         .iter()
         .flat_map(|&i| policy.constraints.iter().filter(|&c| active(c)).map(move |c| (i, c)))
         .collect();
-    let problem =
-        Problem { car, road, coherence, policy, settings, corner_cars, constraints, weighting };
+    let objective = objective_outputs(policy.objective)?;
+    let problem = Problem {
+        car,
+        road,
+        coherence,
+        policy,
+        settings,
+        corner_cars,
+        constraints,
+        objective,
+        weighting,
+    };
     let c = settings.c_max;
     // the caller's starts, then the box's: a soft-skyhook point always, a hard-damping one
     // when there is no warm start

@@ -5,17 +5,16 @@
 
 use semiactive_design::closed_loop::Damper;
 use semiactive_design::full_car_design::{optimize_full_car_band, optimize_full_car_schedule};
-use semiactive_design::full_car_loop::axle_schedules;
+use semiactive_design::full_car_loop::axle_tables;
 use semiactive_design::{BandPolicy, DampingSettings, NamedRoad};
 use semiactive_optimizer::sqp::SqpStatus;
 use semiactive_quartercar::full_car::{
     FullCar, TrackCoherence, full_car_band_selected, full_car_variances,
 };
-use semiactive_quartercar::half_car::HalfCar;
 use semiactive_quartercar::{Damping, QuarterCar, Road};
 
 fn car() -> FullCar {
-    FullCar::from_half_car(&HalfCar::paper_axles(), 450.0, 1.5, 1.48, 0.35).unwrap()
+    FullCar::paper_corners()
 }
 
 /// `(objective, feasible)` at one point, from the public variances: the seat over the band, the
@@ -49,6 +48,26 @@ fn evaluate(
     Some((obj[0], ok))
 }
 
+/// The least value of `f` (None: infeasible) on an `n^4` grid over the box: `c1` from the
+/// damper's softest slope (the design's bound), `c2` from 0, both to `c_max`.
+fn best_on_grid(s: &DampingSettings, n: usize, f: impl Fn([f64; 4]) -> Option<f64>) -> f64 {
+    let grid = |k: usize, lo: f64| lo + (s.c_max - lo) * k as f64 / (n - 1) as f64;
+    let lo = s.damper_c_min;
+    let mut best = f64::INFINITY;
+    for a in 0..n {
+        for b in 0..n {
+            for c in 0..n {
+                for e in 0..n {
+                    if let Some(v) = f([grid(a, lo), grid(b, 0.0), grid(c, lo), grid(e, 0.0)]) {
+                        best = best.min(v);
+                    }
+                }
+            }
+        }
+    }
+    best
+}
+
 #[test]
 fn band_optimum_beats_a_grid_and_is_feasible() {
     let car = car();
@@ -72,22 +91,10 @@ fn band_optimum_beats_a_grid_and_is_feasible() {
             evaluate(&car, &road, &policy, &s, [d.front.0, d.front.1, d.rear.0, d.rear.1]).unwrap();
         assert!(ok, "the independent constraints disagree: {:?}", d.margins);
         assert!((obj / d.objective - 1.0).abs() < 1e-9);
-        // c1 from the damper's softest slope (the design's bound), c2 from 0
-        let grid = |k: usize, lo: f64| lo + (s.c_max - lo) * k as f64 / 4.0;
-        let mut best = f64::INFINITY;
-        for a in 0..5 {
-            for b in 0..5 {
-                for c in 0..5 {
-                    for e in 0..5 {
-                        let lo = s.damper_c_min;
-                        let x = [grid(a, lo), grid(b, 0.0), grid(c, lo), grid(e, 0.0)];
-                        if let Some((o, true)) = evaluate(&car, &road, &policy, &s, x) {
-                            best = best.min(o);
-                        }
-                    }
-                }
-            }
-        }
+        let best = best_on_grid(&s, 5, |x| match evaluate(&car, &road, &policy, &s, x) {
+            Some((o, true)) => Some(o),
+            _ => None,
+        });
         assert!(best.is_finite(), "no feasible grid point");
         assert!(d.objective <= best * (1.0 + 1e-6), "{policy:?}: {} vs grid {best}", d.objective);
     }
@@ -98,8 +105,8 @@ fn schedule_covers_every_cell_and_improves_on_the_axle_cars() {
     let car = car();
     let damper = Damper::mr_default();
     let s = DampingSettings::default().for_damper(damper.dissipative_range());
-    let axles =
-        axle_schedules(&car, QuarterCar::PAPER_RATTLE_SPACE, &DampingSettings::default(), &damper)
+    let (_, axle) =
+        axle_tables(&car, QuarterCar::PAPER_RATTLE_SPACE, &DampingSettings::default(), &damper)
             .unwrap();
     let roads = NamedRoad::paper();
     let full = optimize_full_car_schedule(
@@ -122,15 +129,14 @@ fn schedule_covers_every_cell_and_improves_on_the_axle_cars() {
             &BandPolicy::PAPER,
             TrackCoherence::Independent,
             &s,
-            Some(&axles.schedules),
+            Some(&axle),
         )
         .is_err()
     );
     for (b, cell) in full.cells[0].iter().enumerate() {
         assert!(cell.feasible && cell.status == SqpStatus::Converged, "band {b}");
         // the full car's optimum is at least as good as the axle cars' cell on the full car
-        let (f, r) =
-            (axles.schedules[0].lookup(0, b).unwrap(), axles.schedules[1].lookup(0, b).unwrap());
+        let (f, r) = (axle[0].lookup(0, b).unwrap(), axle[1].lookup(0, b).unwrap());
         let x = [f.0.max(s.damper_c_min), f.1, r.0.max(s.damper_c_min), r.1];
         // (8-12 Hz minimises the loads, which evaluate() does not read)
         if let (true, Some((o, true))) =
@@ -173,20 +179,9 @@ fn weighted_comfort_design_beats_a_grid() {
     assert!((aw([d.front.0, d.front.1, d.rear.0, d.rear.1]) / d.objective - 1.0).abs() < 1e-9);
     // feasibility on the full band: the 4-8 Hz policy carries all four constraints
     let policy = BandPolicy::PAPER[1];
-    let grid = |k: usize, lo: f64| lo + (s.c_max - lo) * k as f64 / 3.0;
-    let mut best = f64::INFINITY;
-    for a in 0..4 {
-        for b in 0..4 {
-            for c in 0..4 {
-                for e in 0..4 {
-                    let lo = s.damper_c_min;
-                    let x = [grid(a, lo), grid(b, 0.0), grid(c, lo), grid(e, 0.0)];
-                    if let Some((_, true)) = evaluate(&car, &road, &policy, &s, x) {
-                        best = best.min(aw(x));
-                    }
-                }
-            }
-        }
-    }
+    let best = best_on_grid(&s, 4, |x| match evaluate(&car, &road, &policy, &s, x) {
+        Some((_, true)) => Some(aw(x)),
+        _ => None,
+    });
     assert!(d.objective <= best * (1.0 + 1e-6), "{} vs grid {best}", d.objective);
 }

@@ -13,12 +13,11 @@ use semiactive_quartercar::comfort::Weighting;
 use semiactive_quartercar::full_car::{
     FullCar, TrackCoherence, full_car_variances, full_car_weighted_seat_variance,
 };
-use semiactive_quartercar::half_car::HalfCar;
 use semiactive_quartercar::simulation::SimulationError;
 use semiactive_quartercar::{Damping, QuarterCar, Road};
 
 fn car() -> FullCar {
-    FullCar::from_half_car(&HalfCar::paper_axles(), 450.0, 1.5, 1.48, 0.35).unwrap()
+    FullCar::paper_corners()
 }
 
 /// Linear dampers (skyhook at the front, passive at the rear), independent and identical wheel

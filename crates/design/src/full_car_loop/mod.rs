@@ -73,8 +73,29 @@ pub struct AxleSchedules {
 }
 
 /// The paper's problem (its three roads and four bands, [`BandPolicy::PAPER`]) for each axle's
-/// corner ([`axle_quarter_cars`]), the coefficients bounded by `damper`'s hardest slope, and the
-/// product's configuration for each (as the loss chain's, [`product_config`]).
+/// corner ([`axle_quarter_cars`]), the coefficients bounded by `damper`'s hardest slope:
+/// `(cars, schedules)`, front then rear (no controller configurations: see
+/// [`axle_schedules`]).
+///
+/// # Errors
+/// [`FullCarLoopError`] for a bad car, settings or damper.
+pub fn axle_tables(
+    car: &FullCar,
+    rattle_space: f64,
+    settings: &DampingSettings,
+    damper: &Damper,
+) -> Result<([QuarterCar; 2], [DampingSchedule; 2]), FullCarLoopError> {
+    let cars = axle_quarter_cars(car, rattle_space)?;
+    let settings = settings.clone().for_damper(damper.dissipative_range());
+    let design = |q: &QuarterCar| {
+        DampingSchedule::optimize(q, &NamedRoad::paper(), &BandPolicy::PAPER, &settings)
+    };
+    let schedules = [design(&cars[0])?, design(&cars[1])?];
+    Ok((cars, schedules))
+}
+
+/// [`axle_tables`] and the product's configuration for each axle (as the loss chain's,
+/// [`product_config`]).
 ///
 /// # Errors
 /// [`FullCarLoopError`] for a bad car, settings or damper.
@@ -84,38 +105,43 @@ pub fn axle_schedules(
     settings: &DampingSettings,
     damper: &Damper,
 ) -> Result<AxleSchedules, FullCarLoopError> {
-    let cars = axle_quarter_cars(car, rattle_space)?;
-    let settings = settings.clone().for_damper(damper.dissipative_range());
-    let design = |q: &QuarterCar| -> Result<(DampingSchedule, Config<3, 4>), FullCarLoopError> {
-        let s = DampingSchedule::optimize(q, &NamedRoad::paper(), &BandPolicy::PAPER, &settings)?;
-        let table = s.to_controller::<3, 4>()?;
-        let config = product_config(q, &table, damper, &LossChainOptions::default())?;
-        Ok((s, config))
+    let (cars, schedules) = axle_tables(car, rattle_space, settings, damper)?;
+    let configs = axle_configs(&cars, &schedules, damper)?;
+    Ok(AxleSchedules { cars, schedules, configs })
+}
+
+/// The product's configuration of each axle's schedule on its corner car (as the loss
+/// chain's, [`product_config`]).
+///
+/// # Errors
+/// [`FullCarLoopError`] if a schedule is not 3 x 4 or a configuration fails.
+pub fn axle_configs(
+    cars: &[QuarterCar; 2],
+    schedules: &[DampingSchedule; 2],
+    damper: &Damper,
+) -> Result<Box<[Config<3, 4>; 2]>, FullCarLoopError> {
+    let config = |k: usize| -> Result<Config<3, 4>, FullCarLoopError> {
+        let table = schedules[k].to_controller::<3, 4>()?;
+        Ok(product_config(&cars[k], &table, damper, &LossChainOptions::default())?)
     };
-    let (front, front_config) = design(&cars[0])?;
-    let (rear, rear_config) = design(&cars[1])?;
-    Ok(AxleSchedules {
-        cars,
-        schedules: [front, rear],
-        configs: Box::new([front_config, rear_config]),
-    })
+    Ok(Box::new([config(0)?, config(1)?]))
 }
 
 /// The controller configurations of a schedule designed on the full car
 /// ([`crate::full_car_design::optimize_full_car_schedule`], over the same roads and bands as
-/// `axles`): each axle's table takes the full car's `(c1, c2)` of its corners, with the
-/// axle's corner car for the estimators and the RMS tables.
+/// the axles' `schedules`): each axle's table takes the full car's `(c1, c2)` of its corners,
+/// with the axle's corner car (`cars`) for the estimators and the RMS tables.
 ///
 /// # Errors
 /// [`FullCarLoopError`] if the shapes differ or a configuration fails.
 pub fn full_car_configs(
-    axles: &AxleSchedules,
+    cars: &[QuarterCar; 2],
+    schedules: &[DampingSchedule; 2],
     schedule: &crate::full_car_design::FullCarSchedule,
     damper: &Damper,
 ) -> Result<Box<[Config<3, 4>; 2]>, FullCarLoopError> {
-    let mut configs = Vec::with_capacity(2);
-    for axle in 0..2 {
-        let mut s = axles.schedules[axle].clone();
+    let mut tables = schedules.clone();
+    for (axle, s) in tables.iter_mut().enumerate() {
         if schedule.cells.len() != s.cells.len()
             || schedule.cells.iter().zip(&s.cells).any(|(a, b)| a.len() != b.len())
         {
@@ -126,9 +152,7 @@ pub fn full_car_configs(
         }
         for (row, full_row) in s.cells.iter_mut().zip(&schedule.cells) {
             for (cell, full) in row.iter_mut().zip(full_row) {
-                let (c1, c2) = if axle == 0 { full.front } else { full.rear };
-                cell.c1 = c1;
-                cell.c2 = c2;
+                (cell.c1, cell.c2) = if axle == 0 { full.front } else { full.rear };
                 cell.status = if full.feasible {
                     crate::BandStatus::Optimal
                 } else {
@@ -136,15 +160,8 @@ pub fn full_car_configs(
                 };
             }
         }
-        let table = s.to_controller::<3, 4>()?;
-        configs.push(product_config(
-            &axles.cars[axle],
-            &table,
-            damper,
-            &LossChainOptions::default(),
-        )?);
     }
-    Ok(Box::new([configs[0], configs[1]]))
+    axle_configs(cars, &tables, damper)
 }
 
 /// The product on a full car against the passive damper of equal road holding.

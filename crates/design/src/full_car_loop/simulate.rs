@@ -10,7 +10,7 @@ use semiactive_quartercar::Damping;
 use semiactive_quartercar::Road;
 use semiactive_quartercar::comfort::{DigitalWeighting, Weighting};
 use semiactive_quartercar::full_car::{FullCar, FullCarMechanics, FullCarState, TrackCoherence};
-use semiactive_quartercar::simulation::SimulationError;
+use semiactive_quartercar::simulation::{SimulationError, batch_rms_relative_error};
 
 use super::wheel_roads::WheelRoads;
 use crate::closed_loop::{CornerController, Damper, SensorSet, Sensors};
@@ -151,16 +151,9 @@ impl Batches {
     fn rms(&self) -> f64 {
         (self.sum / self.count.max(1) as f64).sqrt()
     }
-    /// Relative standard error of the RMS (half that of the mean square).
+    /// Relative standard error of the RMS (batch means).
     fn rel_error(&self) -> f64 {
-        let b = &self.means;
-        if b.len() < 2 {
-            return f64::NAN;
-        }
-        let n = b.len() as f64;
-        let mean = b.iter().sum::<f64>() / n;
-        let var = b.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
-        0.5 * (var / n).sqrt() / mean
+        batch_rms_relative_error(&self.means)
     }
 }
 
@@ -239,22 +232,23 @@ pub fn simulate_full_car<const R: usize, const B: usize>(
         }
         let t = k as f64 * dt;
         let (zr0, zrh, zr1) = (roads.at(0.0), roads.at(0.5), roads.at(1.0));
-        // the true state at the step's start, with the forces applied until now
-        let dx0 = m.derivative(&x, &u, &zr0);
         if let Corners::Product(c) = &mut corners {
+            // the true state at the step's start, with the forces applied until now (only
+            // when the controllers sample)
+            let dx0 = (k % hold == 0).then(|| m.derivative(&x, &u, &zr0));
             for (i, ctl) in c.iter_mut().enumerate() {
                 ctl.advance(t);
-                if k % hold == 0 {
-                    let accel = FullCarMechanics::accel_at(&dx0, m.levers[i]);
+                if let Some(dx0) = &dx0 {
+                    let accel = FullCarMechanics::accel_at(dx0, m.levers[i]);
                     ctl.sample(m.travel(&x, i).0, accel, speed);
                 }
             }
         }
         u = corners.forces(&m, &x);
         let k1 = m.derivative(&x, &u, &zr0);
-        let weighted = seat_filter.step(FullCarMechanics::accel_at(&k1, m.seat));
+        let a_seat = FullCarMechanics::accel_at(&k1, m.seat);
+        let weighted = seat_filter.step(a_seat);
         if k >= warm {
-            let a_seat = FullCarMechanics::accel_at(&k1, m.seat);
             seat.add(a_seat * a_seat, per_batch);
             let loads: [f64; 4] = core::array::from_fn(|i| m.dynamic_load(&x, &zr0, i));
             holding.add(loads.iter().map(|l| l * l).sum::<f64>() / 4.0, per_batch);

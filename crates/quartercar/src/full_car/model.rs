@@ -157,24 +157,7 @@ impl FullCar {
         track_rear: f64,
         seat_y: f64,
     ) -> Result<Self, ModelError> {
-        let h = half.fields();
-        Self::new(FullCarFields {
-            ms: 2.0 * h.ms,
-            ix,
-            iy: 2.0 * h.iy,
-            a: h.a,
-            b: h.b,
-            track_front,
-            track_rear,
-            mu_front: h.mu_front,
-            mu_rear: h.mu_rear,
-            k_front: h.k_front,
-            k_rear: h.k_rear,
-            kt_front: h.kt_front,
-            kt_rear: h.kt_rear,
-            seat_x: h.seat_x,
-            seat_y,
-        })
+        Self::new(half_car_fields(half, ix, track_front, track_rear, seat_y))
     }
 
     /// The parameters.
@@ -186,28 +169,8 @@ impl FullCar {
     /// side, roll inertia 450 `kg m^2`, tracks 1.5 / 1.48 `m`, the seat 0.35 `m` left of the
     /// centre line (a stand-in, not a published data set).
     pub fn paper_corners() -> Self {
-        let h = HalfCar::paper_axles();
-        let f = h.fields();
         // valid by construction: the half car's positive parameters, the seat inside the track
-        Self {
-            f: FullCarFields {
-                ms: 2.0 * f.ms,
-                ix: 450.0,
-                iy: 2.0 * f.iy,
-                a: f.a,
-                b: f.b,
-                track_front: 1.5,
-                track_rear: 1.48,
-                mu_front: f.mu_front,
-                mu_rear: f.mu_rear,
-                k_front: f.k_front,
-                k_rear: f.k_rear,
-                kt_front: f.kt_front,
-                kt_rear: f.kt_rear,
-                seat_x: f.seat_x,
-                seat_y: 0.35,
-            },
-        }
+        Self { f: half_car_fields(&HalfCar::paper_axles(), 450.0, 1.5, 1.48, 0.35) }
     }
 
     /// Corner `c`'s position ahead of the centre of mass `m` (`a` or `-b`).
@@ -218,6 +181,34 @@ impl FullCar {
     pub const fn y(&self, c: Corner) -> f64 {
         let t = if c.front() { self.f.track_front } else { self.f.track_rear };
         if c.left() { 0.5 * t } else { -0.5 * t }
+    }
+}
+
+/// The full car of [`FullCar::from_half_car`], unchecked.
+fn half_car_fields(
+    half: &HalfCar,
+    ix: f64,
+    track_front: f64,
+    track_rear: f64,
+    seat_y: f64,
+) -> FullCarFields {
+    let h = half.fields();
+    FullCarFields {
+        ms: 2.0 * h.ms,
+        ix,
+        iy: 2.0 * h.iy,
+        a: h.a,
+        b: h.b,
+        track_front,
+        track_rear,
+        mu_front: h.mu_front,
+        mu_rear: h.mu_rear,
+        k_front: h.k_front,
+        k_rear: h.k_rear,
+        kt_front: h.kt_front,
+        kt_rear: h.kt_rear,
+        seat_x: h.seat_x,
+        seat_y,
     }
 }
 

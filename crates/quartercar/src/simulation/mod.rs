@@ -24,5 +24,6 @@ pub use profile::{Harmonic, RoadProfile, RoadSegment};
 pub use road_generator::RoadGenerator;
 pub use run::{
     ForceSampling, INTERRUPT_POLL_STEPS, MAX_RECORDED, MAX_STEPS, SimState, SimulationOptions,
-    SimulationResult, Trace, hold_steps, simulate, simulate_with_interrupt,
+    SimulationResult, Trace, batch_rms_relative_error, hold_steps, simulate,
+    simulate_with_interrupt,
 };

@@ -129,19 +129,25 @@ impl<R> SimulationResult<R> {
     /// `se(rms) / rms = se(ms) / (2 ms)`, `se(ms) = std(batch ms) / sqrt(n_batches)`. NaN with
     /// fewer than two batches.
     pub fn rms_relative_error(&self) -> [f64; 6] {
-        let n = self.batch_mean_square.len() as f64;
-        let mut out = [f64::NAN; 6];
-        if n < 2.0 {
-            return out;
-        }
-        for (l, o) in out.iter_mut().enumerate() {
-            let mean = self.batch_mean_square.iter().map(|b| b[l]).sum::<f64>() / n;
-            let var = self.batch_mean_square.iter().map(|b| (b[l] - mean).powi(2)).sum::<f64>()
-                / (n - 1.0);
-            *o = (var / n).sqrt() / (2.0 * mean);
-        }
-        out
+        core::array::from_fn(|l| {
+            let column: Vec<f64> = self.batch_mean_square.iter().map(|b| b[l]).collect();
+            batch_rms_relative_error(&column)
+        })
     }
+}
+
+/// The relative standard error of an RMS from its batches' mean squares:
+/// `se(rms) / rms = se(ms) / (2 ms)`, `se(ms) = std(batch ms) / sqrt(n_batches)`. NaN with
+/// fewer than two batches.
+pub fn batch_rms_relative_error(batch_mean_squares: &[f64]) -> f64 {
+    let b = batch_mean_squares;
+    if b.len() < 2 {
+        return f64::NAN;
+    }
+    let n = b.len() as f64;
+    let mean = b.iter().sum::<f64>() / n;
+    let var = b.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
+    (var / n).sqrt() / (2.0 * mean)
 }
 
 /// The six outputs at state `s`, road `zr` and applied force `u`.

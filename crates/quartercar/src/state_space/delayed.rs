@@ -36,6 +36,8 @@ pub(crate) struct DelayedCovariance {
     /// `X = sum_s X_s`
     x: DMatrix<f64>,
     p: DMatrix<f64>,
+    /// `|P|` entrywise, the scale of the variances' round-off
+    p_abs: DMatrix<f64>,
 }
 
 fn singular() -> ModelError {
@@ -75,7 +77,8 @@ impl DelayedCovariance {
         if !p.iter().all(|v| v.is_finite()) {
             return Err(ModelError::Unstable { detail: "the covariance is not finite" });
         }
-        Ok(Self { tau, solver, exp, s, x, p })
+        let p_abs = p.abs();
+        Ok(Self { tau, solver, exp, s, x, p, p_abs })
     }
 
     /// The covariance `P`.
@@ -89,7 +92,7 @@ impl DelayedCovariance {
     pub(crate) fn variance(&self, c: &DVector<f64>) -> f64 {
         let v = (c.transpose() * &self.p * c)[(0, 0)];
         let a = c.abs();
-        let scale = (a.transpose() * self.p.abs() * &a)[(0, 0)];
+        let scale = (a.transpose() * &self.p_abs * &a)[(0, 0)];
         if v.abs() <= 1e-12 * scale { 0.0 } else { v }
     }
 
